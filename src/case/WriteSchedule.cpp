@@ -80,29 +80,54 @@ double WriteSchedule::nextWriteTime(double t) const
     return start_ + (k + 1) * wi;
 }
 
-double WriteSchedule::landOn(double t, double dt, double target) const
+double WriteSchedule::landOn(double t, double dt, double target)
 {
     const double remaining = target - t;
-    if (!(remaining > 0) || !(dt > 0))
+    if (!(remaining > 0) || !(dt > 0) ||
+        remaining / dt >= static_cast<double>(std::numeric_limits<long>::max()))
     {
         return dt;
     }
-    // Steps of dt to the target, the last one possibly shorter; make them equal.
-    const double steps = std::ceil(remaining / dt - timeTolerance);
-    if (steps >= static_cast<double>(std::numeric_limits<long>::max()))
+    // The steps to the target are made equal, and that plan is kept while
+    // its step stays within landingAllowance of the wanted one.  Re-planning
+    // every step from the wanted step alone would leave a short step before
+    // a write whenever the wanted step shrinks a little from one step to the
+    // next (a Courant limit as the flow speeds up): the last whole step no
+    // longer fits and becomes two half steps.  The pressure of the
+    // density-invariant source, (rho* - rho0)/(rho0 dt^2), then jumps by up to
+    // four times on the written step.  A new plan takes its steps
+    // planningMargin below the wanted one, so that a slowly shrinking wanted
+    // step is absorbed without another re-plan.
+    const double tolerance = timeTolerance * std::max(1.0, std::abs(target));
+    const auto stepsFor = [&](double step)
+    { return std::max(1.0, std::ceil(remaining / (step * (1 - planningMargin)) - timeTolerance)); };
+    if (std::abs(plannedTarget_ - target) <= tolerance && plannedStep_ > 0 &&
+        plannedStep_ <= dt * (1 + landingAllowance))
     {
-        return dt;
+        const double stepsLeft = std::max(1.0, std::round(remaining / plannedStep_));
+        if (stepsFor(dt) >= stepsLeft) // not enough growth to save a step
+        {
+            return remaining / stepsLeft;
+        }
     }
-    return remaining / std::max(1.0, steps);
+    plannedTarget_ = target;
+    plannedStep_ = remaining / stepsFor(dt);
+    return plannedStep_;
 }
 
-double WriteSchedule::adjustDeltaT(double t, double dt) const
+double WriteSchedule::adjustDeltaT(double t, double dt)
 {
     if (control_.writeControl == WriteControl::adjustableRunTime)
     {
         return landOn(t, dt, std::min(nextWriteTime(t), control_.endTime));
     }
-    // Fixed steps: only the last one is cut to end on endTime.
+    if (control_.adjustTimeStep)
+    {
+        // Other write controls only need to end on endTime: the steps to it
+        // are evened out in the same way, so that no short last step is left.
+        return landOn(t, dt, control_.endTime);
+    }
+    // A fixed step is the user's: only the last one is cut to end on endTime.
     const double toEnd = control_.endTime - t;
     if (toEnd > 0 && dt > toEnd * (1 - timeTolerance))
     {

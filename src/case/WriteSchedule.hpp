@@ -36,13 +36,21 @@ public:
     // for timeStep).  A t within round-off of a write time counts as at it.
     double nextWriteTime(double t) const;
 
-    // The step to take from t when dt is wanted.  adjustableRunTime: dt is
-    // spread over the steps to the next write time (or endTime, if sooner)
-    // so that one of them lands on it exactly (as OpenFOAM: the n steps to it
-    // are made equal, so no tiny step is left).  Otherwise dt, except that
-    // the last step is cut to end on endTime.  Never larger than dt (up to
-    // round-off).
-    double adjustDeltaT(double t, double dt) const;
+    // The step to take from t when dt is wanted (call once per step, in
+    // order: the plan to the next landing is kept between calls).
+    // adjustableRunTime: dt is spread over the steps to the next write time
+    // (or endTime, if sooner) so that one of them lands on it exactly (as
+    // OpenFOAM: the n steps to it are made equal, so no tiny step is left).  Otherwise, with
+    // adjustTimeStep, the steps to endTime are evened out in the same way;
+    // a fixed step is kept, the last one cut to end on endTime.  Never larger than
+    // dt (1 + landingAllowance) (up to round-off).
+    double adjustDeltaT(double t, double dt);
+
+    // How much longer than wanted a planned step may be (the plan is kept
+    // rather than a short step added), and how far below the wanted step a
+    // new plan's steps are.
+    static constexpr double landingAllowance = 0.05;
+    static constexpr double planningMargin = 0.02;
 
     // True once t has reached endTime (within round-off).  adjustDeltaT
     // makes the last step end on endTime.
@@ -50,11 +58,13 @@ public:
 
 private:
     long writeIndex(double t, double deltaT) const;
-    double landOn(double t, double dt, double target) const;
+    double landOn(double t, double dt, double target);
 
     RunControl control_;
     double start_;
     long lastWriteIndex_ = 0;
+    double plannedTarget_ = -1e300; // the landing the current plan is for
+    double plannedStep_ = 0;
 };
 
 // The directories to delete after a write, given those written by this run

@@ -266,7 +266,7 @@ TEST(RunControlWriteSchedule, AdjustableRunTimeLandsOnWriteTimes)
     for (label step = 1; step < 1000; ++step)
     {
         const double dt = s.adjustDeltaT(t, 0.007);
-        EXPECT_LE(dt, 0.007 * (1 + 1e-12));
+        EXPECT_LE(dt, 0.007 * (1 + WriteSchedule::landingAllowance) * (1 + 1e-12));
         EXPECT_GT(dt, 0.007 / 2); // no tiny step left before a write time
         t += dt;
         const bool write = s.isWriteStep(t, dt, step);
@@ -287,6 +287,33 @@ TEST(RunControlWriteSchedule, AdjustableRunTimeLandsOnWriteTimes)
     EXPECT_NEAR(t, 0.2, 1e-12);
 }
 
+// A wanted step that shrinks a little every step (a Courant limit as the
+// flow speeds up) must not leave a short step before each write time: the
+// density-invariant pressure source scales with 1/dt^2, so a halved step
+// shows up as a pressure spike in the written fields.
+TEST(RunControlWriteSchedule, ShrinkingStepLandsWithoutAShortStep)
+{
+    WriteSchedule s(control(WriteControl::adjustableRunTime, 0.0223, 1, 7e-4), 0);
+    double t = 0;
+    double previous = 7e-4;
+    label writes = 0;
+    for (label step = 1; step < 100000; ++step)
+    {
+        const double wanted = 7e-4 / (1 + 2 * t); // shrinks by ~0.1% a step
+        const double dt = s.adjustDeltaT(t, wanted);
+        EXPECT_LE(dt, wanted * (1 + WriteSchedule::landingAllowance) * (1 + 1e-12));
+        EXPECT_GT(dt, 0.9 * previous) << "step " << step << " at t = " << t;
+        previous = dt;
+        t += dt;
+        const bool write = s.isWriteStep(t, dt, step);
+        writes += write ? 1 : 0;
+        if (s.stopAfter(t, write))
+            break;
+    }
+    EXPECT_NEAR(t, 1, 1e-12);
+    EXPECT_EQ(writes, 45); // the 44 multiples of 0.0223 below 1, and endTime
+}
+
 TEST(RunControlWriteSchedule, RestartCountsFromRunStart)
 {
     WriteSchedule s(control(WriteControl::runTime, 0.1, 1, 0.05), 0.5);
@@ -303,6 +330,15 @@ TEST(RunControlWriteSchedule, NeverStepsBeyondEndTime)
     EXPECT_TRUE(s.isWriteStep(1.0, 0.1, 4)); // the last step is written
     EXPECT_TRUE(s.stopAfter(1.0, true));
     EXPECT_FALSE(s.stopAfter(0.9, false));
+}
+
+TEST(RunControlWriteSchedule, AdjustableStepEvensOutTheStepsToEndTime)
+{
+    RunControl rc = control(WriteControl::timeStep, 100, 1, 0.3);
+    rc.adjustTimeStep = true;
+    WriteSchedule s(rc, 0);
+    EXPECT_DOUBLE_EQ(s.adjustDeltaT(0.6, 0.3), 0.2); // two steps of 0.2, not 0.3 + 0.1
+    EXPECT_DOUBLE_EQ(s.adjustDeltaT(0.8, 0.3), 0.2);
 }
 
 TEST(RunControlWriteSchedule, StopAt)

@@ -69,8 +69,7 @@ int main(int argc, char* argv[])
             fields.particles = std::move(startState.particles);
             fields.neighbourSkin =
                 model.spacing * (control.adjustTimeStep ? std::max(0.4, 2.5 * control.maxCo) : 0.5);
-            const auto detector =
-                std::make_unique<DensityThresholdDetector>(model.freeSurfaceRatio, model.rho0);
+            const auto detector = makeFreeSurfaceDetector(model);
             const auto pressureSolver = PressureSolver::New(settings.pressureSolver);
 
             TimeStepSettings stepSettings;

@@ -90,7 +90,8 @@ SolverSettings readSolverSettings(const std::filesystem::path& caseDir, scalar s
     schemes.warnUnknownKeywords({"kernel", "smoothingLengthRatio", "freeSurfaceDensityRatio",
                                  "pressureSource", "densitySourceWeight", "shifting",
                                  "wallCollision", "dryWallPressure", "surfacePressureGradient",
-                                 "surfaceDensitySource"},
+                                 "surfaceDensitySource", "freeSurfaceDetection",
+                                 "freeSurfacePositionDivergence"},
                                 warnings);
     s.pressureSource = schemes.getWordOrDefault(
         "pressureSource", {"densityInvariant", "mixed", "velocityDivergence"}, "densityInvariant");
@@ -141,6 +142,18 @@ SolverSettings readSolverSettings(const std::filesystem::path& caseDir, scalar s
     if (!(s.model.freeSurfaceRatio > 0 && s.model.freeSurfaceRatio < 1))
         throw FatalError(schemes.location("freeSurfaceDensityRatio") +
                          ": keyword 'freeSurfaceDensityRatio': expected a value in (0, 1)");
+    if (schemes.getWordOrDefault("freeSurfaceDetection", {"density", "densityAndDivergence"},
+                                 "density") == "densityAndDivergence")
+    {
+        // div r is dim for a full support, about dim/2 at a flat surface;
+        // Lee et al. (2008) take 1.5 in 2D.
+        s.model.freeSurfaceDivergence =
+            schemes.getOrDefault<double>("freeSurfacePositionDivergence", 0.75 * dim);
+        if (!(s.model.freeSurfaceDivergence > 0 && s.model.freeSurfaceDivergence < dim))
+            throw FatalError(schemes.location("freeSurfacePositionDivergence") +
+                             ": keyword 'freeSurfacePositionDivergence': expected a value in (0, " +
+                             std::to_string(dim) + ")");
+    }
 
     if (!(spacing > 0))
         throw FatalError("the particle file holds no positive spacing (run particleSetup)");

@@ -1,8 +1,9 @@
 #pragma once
 // Which particles get the free-surface (Dirichlet, P = 0) condition.  One
-// interface per replaceable strategy: the reference paper's density test now,
-// a divergence- or normal-based detector later.
+// interface per replaceable strategy: the reference paper's density test, and
+// the density test confirmed by the divergence of position.
 #include "core/Types.hpp"
+#include "kernels/SmoothingKernel.hpp"
 
 #include <memory>
 #include <string>
@@ -36,5 +37,46 @@ public:
 private:
     scalar threshold_;
 };
+
+// The density test alone also fires inside the fluid: in a disordered flow
+// (after the dam-break surge has folded back) an interior particle's density
+// sum can dip below 0.99 rho0 with its kernel support full.  P = 0 there pins
+// the pressure of the whole body at one point; as such particles flicker on
+// and off from step to step the pressure field of the dam break jumped by
+// +-1 rho g a between steps.  A particle is therefore on the free surface
+// only when it also misses part of its support, measured by the divergence of
+// position (Lee et al. 2008), here with the reference volume m / rho0,
+//   div r_a = -sum_b (m / rho0) r_ab . grad W_ab,
+// which is the dimension (2.02 in 2D, cubic spline, h = 1.3 dx) for a full
+// regular support, 1.90 for the second row below a flat surface (density
+// 0.9904 rho0) and 1.28 for the surface row: a particle that passes the
+// density test stays interior when div r >= divergenceThreshold.  With m / rho0
+// (rather than m / rho_b) a uniformly sparse spray blob is not mistaken for a
+// full support.
+class DensityAndDivergenceDetector final : public FreeSurfaceDetector
+{
+public:
+    DensityAndDivergenceDetector(scalar beta, scalar rho0, scalar divergenceThreshold,
+                                 const SmoothingKernel& kernel, scalar mass)
+        : threshold_(beta * rho0), divergenceThreshold_(divergenceThreshold), kernel_(kernel),
+          mass_(mass), rho0_(rho0)
+    {
+    }
+    std::size_t detect(ParticleSet& particles, const NeighbourList& neighbours) const override;
+
+    // div r of particle a over the neighbours within the kernel radius.
+    scalar positionDivergence(const ParticleSet& particles, const NeighbourList& neighbours,
+                              std::size_t a) const;
+
+private:
+    scalar threshold_;
+    scalar divergenceThreshold_;
+    SmoothingKernel kernel_;
+    scalar mass_;
+    scalar rho0_;
+};
+
+// The detector the model asks for.
+std::unique_ptr<FreeSurfaceDetector> makeFreeSurfaceDetector(const SphModel& model);
 
 } // namespace isph

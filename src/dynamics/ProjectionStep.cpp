@@ -85,12 +85,16 @@ void solvePressure(SolverFields& f, const SphModel& model, const FreeSurfaceDete
     computeSummationDensity(p, f.neighbours, model);
     report.freeSurfaceParticles = surface.detect(p, f.neighbours);
 
+    // Over the interior fluid at or above beta rho0: below it, a particle the
+    // surface detector kept interior misses part of its support (see
+    // DensityAndDivergenceDetector); its deficit is not a density error.
     scalar deviation = 0;
     const std::size_t n = p.size();
+    const scalar floor = model.freeSurfaceRatio * model.rho0;
 #pragma omp parallel for schedule(static) reduction(max : deviation)
     for (std::size_t a = 0; a < n; ++a)
     {
-        if (isFluid(p.type[a]) && !p.freeSurface[a])
+        if (isFluid(p.type[a]) && !p.freeSurface[a] && p.density[a] >= floor)
             deviation = std::max(deviation, std::abs(p.density[a] - model.rho0) / model.rho0);
     }
     report.maxDensityDeviation = deviation;

@@ -18,6 +18,9 @@ struct SphModel
     scalar rho0 = 1000;             // reference density
     Vector g = Vector::Zero();      // gravity
     scalar freeSurfaceRatio = 0.99; // beta: rho* < beta rho0 marks the free surface
+    // > 0: the density test is confirmed by div r < this (see
+    // DensityAndDivergenceDetector); 0: the density test alone.
+    scalar freeSurfaceDivergence = 0;
 
     // The source of the pressure Poisson equation,
     //   -div(grad P / rho) = densitySourceWeight (rho* - rho0)/(rho0 dt^2) - [div u*/dt],

@@ -111,6 +111,12 @@ void PressurePoissonEquation::assemble(const ParticleSet& p, const NeighbourList
         scalar densityError = p.density[a] - model.rho0;
         if (model.compressionOnlySurfaceSource && touchesSurface[k] && densityError < 0)
             densityError = 0; // a truncated support, not expansion (see SphModel)
+        // Kept interior by the divergence test although below beta rho0: a
+        // gap in a disordered support, not expansion; a full negative source
+        // there would pull the particles into it within one step.
+        if (model.freeSurfaceDivergence > 0 && densityError < 0 &&
+            p.density[a] < model.freeSurfaceRatio * model.rho0)
+            densityError = 0;
         b_[static_cast<Eigen::Index>(k)] =
             isolated ? 0
                      : model.densitySourceWeight * densityError * sourceScale -

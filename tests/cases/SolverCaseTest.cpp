@@ -158,6 +158,22 @@ TEST(BadInput, ControlDictErrorNamesFileLineAndKeyword)
     EXPECT_NE(log.find("keyword 'endTime'"), std::string::npos) << log;
 }
 
+// A scheme keyword with a value out of range: the file, the line and the
+// keyword, and the range expected.
+TEST(BadInput, SurfaceDivergenceOutOfRangeNamesKeywordAndRange)
+{
+    ScratchCase c = coarseDamBreak("BadSurfaceDivergence", 0.2, 0.05);
+    ASSERT_EQ(c.run("particleSetup"), 0);
+    c.set("system/sphSchemes", "freeSurfaceDetection", "densityAndDivergence");
+    c.set("system/sphSchemes", "freeSurfacePositionDivergence", "2.5");
+    EXPECT_EQ(c.run("isphFoam"), 1);
+    const std::string log = c.log("isphFoam");
+    EXPECT_NE(log.find("system/sphSchemes:"), std::string::npos) << log;
+    EXPECT_NE(log.find("keyword 'freeSurfacePositionDivergence': expected a value in (0, 2)"),
+              std::string::npos)
+        << log;
+}
+
 // A fixed deltaT too large for the flow (5e-3 s at dx = 0.05: the Courant
 // number passes maxCo as the front speeds up) is named in the log, and the
 // run writes nothing that is not finite.

@@ -1,0 +1,130 @@
+// The free-surface detectors on a regular block of water, 30 x 30 particles:
+//  - both flag the block's outer row; the density test also flags the four
+//    particles diagonally inside the corners (two sides of their support
+//    missing, 0.98 rho0), the divergence test does not;
+//  - the position divergence is 2.02 (cubic spline, h = 1.3 dx) inside,
+//    1.28 on a flat edge, 1.90 on the row below it (the numbers quoted in
+//    FreeSurfaceDetector.hpp);
+//  - with one particle taken out of the middle (a gap in a disordered
+//    flow) its nearest neighbours drop to 0.88 rho0, so the density test
+//    alone makes them Dirichlet particles deep inside the water, while the
+//    divergence test keeps them interior.
+#include "TestModel.hpp"
+
+#include "dynamics/DensitySummation.hpp"
+#include "dynamics/FreeSurfaceDetector.hpp"
+#include "neighbourhood/NeighbourList.hpp"
+#include "particles/ParticleSet.hpp"
+
+#include <gtest/gtest.h>
+
+using namespace isph;
+
+namespace
+{
+constexpr int n = 30;
+
+struct Block
+{
+    SphModel model = test::latticeModel();
+    ParticleSet particles;
+    NeighbourList neighbours;
+
+    // skip: the lattice index (i, j) left out (a gap), or (-1, -1).
+    explicit Block(int skipI = -1, int skipJ = -1)
+    {
+        const scalar dx = model.spacing;
+        particles.spacing = dx;
+        label id = 0;
+        for (int i = 0; i < n; ++i)
+            for (int j = 0; j < n; ++j)
+            {
+                if (i == skipI && j == skipJ)
+                    continue;
+                Vector r = Vector::Zero();
+                r[0] = (i + 0.5) * dx;
+                r[1] = (j + 0.5) * dx;
+                particles.add(r, ParticleType::fluid, id++, Vector::Zero(), 0, model.rho0);
+            }
+        neighbours.build(particles, model.kernel.radius());
+        computeSummationDensity(particles, neighbours, model);
+    }
+
+    std::size_t at(int i, int j) const
+    {
+        for (std::size_t a = 0; a < particles.size(); ++a)
+        {
+            const Vector& r = particles.position[a];
+            if (std::abs(r[0] - (i + 0.5) * model.spacing) < 1e-9 &&
+                std::abs(r[1] - (j + 0.5) * model.spacing) < 1e-9)
+                return a;
+        }
+        ADD_FAILURE() << "no particle at (" << i << ", " << j << ")";
+        return 0;
+    }
+
+    DensityAndDivergenceDetector divergenceDetector() const
+    {
+        return DensityAndDivergenceDetector(0.99, model.rho0, 1.5, model.kernel, model.mass);
+    }
+};
+
+bool onOuterRow(const Vector& r, scalar dx)
+{
+    return r.minCoeff() < dx || r.maxCoeff() > (n - 1) * dx;
+}
+
+bool insideACorner(const Vector& r, scalar dx)
+{
+    const auto second = [dx](scalar x)
+    { return std::abs(x - 1.5 * dx) < 1e-9 || std::abs(x - (n - 1.5) * dx) < 1e-9; };
+    return second(r[0]) && second(r[1]);
+}
+} // namespace
+
+TEST(FreeSurfaceDetector, BothFlagTheOuterRowOfABlockAndNothingDeeper)
+{
+    Block block;
+    for (int method = 0; method < 2; ++method)
+    {
+        ParticleSet& p = block.particles;
+        if (method == 0)
+            DensityThresholdDetector(0.99, block.model.rho0).detect(p, block.neighbours);
+        else
+            block.divergenceDetector().detect(p, block.neighbours);
+        const scalar dx = block.model.spacing;
+        for (std::size_t a = 0; a < p.size(); ++a)
+        {
+            const bool expected =
+                onOuterRow(p.position[a], dx) || (method == 0 && insideACorner(p.position[a], dx));
+            EXPECT_EQ(p.freeSurface[a], expected ? 1 : 0)
+                << "method " << method << ", particle at " << p.position[a].transpose();
+        }
+    }
+}
+
+TEST(FreeSurfaceDetector, PositionDivergenceOfAFullAndATruncatedSupport)
+{
+    Block block;
+    const auto detector = block.divergenceDetector();
+    const auto div = [&](int i, int j)
+    { return detector.positionDivergence(block.particles, block.neighbours, block.at(i, j)); };
+    EXPECT_NEAR(div(15, 15), 2.02, 0.01);
+    EXPECT_NEAR(div(15, n - 1), 1.28, 0.01); // the top edge
+    EXPECT_NEAR(div(15, n - 2), 1.90, 0.01); // the row below it
+}
+
+TEST(FreeSurfaceDetector, AGapInsideTheWaterIsNotAFreeSurface)
+{
+    Block block(15, 15);
+    ParticleSet& p = block.particles;
+    const std::size_t neighbour = block.at(16, 15);
+    ASSERT_LT(p.density[neighbour], 0.9 * block.model.rho0); // the density test fires
+
+    DensityThresholdDetector(0.99, block.model.rho0).detect(p, block.neighbours);
+    EXPECT_EQ(p.freeSurface[neighbour], 1);
+
+    const std::size_t onSurface = block.divergenceDetector().detect(p, block.neighbours);
+    EXPECT_EQ(p.freeSurface[neighbour], 0);
+    EXPECT_EQ(onSurface, static_cast<std::size_t>(4 * n - 4)); // the outer row only
+}

@@ -7,7 +7,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <set>
+#include <limits>
+#include <map>
 #include <sstream>
 #include <utility>
 
@@ -148,6 +149,44 @@ Vector toVector(const Point2& p)
 }
 } // namespace
 
+double latticeShift(const ParticleSetupSpec& spec, const Point2& p)
+{
+    if (!spec.bedFittedLattice)
+    {
+        return 0;
+    }
+    const double dx = spec.spacing;
+    double bed = -std::numeric_limits<double>::infinity();
+    for (const WallSpec& wall : spec.walls)
+    {
+        const WallChain chain = wallChain(wall);
+        const std::size_t n = chain.points.size();
+        const std::size_t edges = chain.closed ? n : n - 1;
+        for (std::size_t e = 0; e < edges; ++e)
+        {
+            const Point2& a = chain.points[e];
+            const Point2& b = chain.points[(e + 1) % n];
+            // A floor: walking from a to b the solid is below, i.e. with the
+            // solid on the right the edge runs towards +x, on the left towards -x.
+            const double run = b.x() - a.x();
+            const bool floor = chain.solidSide == SolidSide::right ? run > 0 : run < 0;
+            // Half-open in x, so that a column through a shared vertex meets one edge.
+            const double x0 = std::min(a.x(), b.x());
+            const double x1 = std::max(a.x(), b.x());
+            if (!floor || p.x() < x0 || p.x() >= x1)
+            {
+                continue;
+            }
+            const double y = a.y() + (p.x() - a.x()) * (b.y() - a.y()) / run;
+            if (y < p.y())
+            {
+                bed = std::max(bed, y);
+            }
+        }
+    }
+    return std::isfinite(bed) ? bed - dx * std::round(bed / dx) : 0.0;
+}
+
 void checkParticleSetupSpec(const ParticleSetupSpec& spec)
 {
     if (!(spec.spacing > 0) || !std::isfinite(spec.spacing))
@@ -274,7 +313,15 @@ ParticleSet generateParticles(const ParticleSetupSpec& spec)
         }
         return false;
     };
-    std::set<std::pair<long, long>> fluidLattice; // (j, i): row by row
+    // (j, i), row by row, and the point's position (the lattice point moved by
+    // latticeShift).
+    std::map<std::pair<long, long>, Point2> fluidLattice;
+    const auto latticePoint = [&](long j, long i)
+    {
+        Point2 p((i + 0.5) * dx, (j + 0.5) * dx);
+        p.y() += latticeShift(spec, p);
+        return p;
+    };
     for (const FluidRegion& region : spec.fluid)
     {
         const PointChain outline = regionOutline(region);
@@ -295,7 +342,7 @@ ParticleSet generateParticles(const ParticleSetupSpec& spec)
         {
             for (long i = i0; i <= i1; ++i)
             {
-                const Point2 p((i + 0.5) * dx, (j + 0.5) * dx);
+                const Point2 p = latticePoint(j, i);
                 if (!regionContains(region, p))
                 {
                     continue;
@@ -306,7 +353,7 @@ ParticleSet generateParticles(const ParticleSetupSpec& spec)
                     continue;
                 }
                 ++kept;
-                fluidLattice.insert({j, i});
+                fluidLattice.emplace(std::make_pair(j, i), p);
             }
         }
         if (kept == 0)
@@ -326,10 +373,10 @@ ParticleSet generateParticles(const ParticleSetupSpec& spec)
     {
         for (const auto& [j, i] : solitaryWaveLattice(spec))
         {
-            const Point2 p((i + 0.5) * dx, (j + 0.5) * dx);
+            const Point2 p = latticePoint(j, i);
             if (!insideSolidBlock(p) && !solidGrid.anyWithin(p, 0.99 * dx))
             {
-                fluidLattice.insert({j, i});
+                fluidLattice.emplace(std::make_pair(j, i), p);
             }
         }
     }
@@ -338,10 +385,9 @@ ParticleSet generateParticles(const ParticleSetupSpec& spec)
     ParticleSet particles;
     particles.spacing = dx;
     label nextId = 0;
-    for (const auto& [j, i] : fluidLattice)
+    for (const auto& [cell, p] : fluidLattice)
     {
-        particles.add(toVector(Point2((i + 0.5) * dx, (j + 0.5) * dx)), ParticleType::fluid,
-                      nextId++, Vector::Zero(), 0, spec.density);
+        particles.add(toVector(p), ParticleType::fluid, nextId++, Vector::Zero(), 0, spec.density);
     }
     PointGrid wallGrid(dx);
     std::vector<label> wallIds;

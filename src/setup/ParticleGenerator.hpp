@@ -11,6 +11,12 @@
 //    walls meeting at a corner do not double it; wall layers are placed
 //    before any dummy layer.  Each dummy belongs to (wallId) its nearest wall
 //    particle.
+//  * bedFittedLattice (optional): each lattice point is moved vertically to
+//    stand (k + 1/2) dx above the wall line beneath it (latticeShift), so
+//    that over a sloping bed the columns follow the bed as they do over a
+//    flat bed on the lattice's lines; without it the lowest point of a column
+//    over a slope is anywhere from 0.4 to 1.5 dx above the wall line (on
+//    average dx instead of dx/2), and the water settles into that gap.
 //  * A lattice point closer than 0.99 dx to a wall or dummy particle, or
 //    inside a solid block, is not fluid.
 //  * ids 0..N-1: fluid (row by row), then wall, then dummy particles.
@@ -30,5 +36,23 @@ ParticleSet generateParticles(const ParticleSetupSpec& spec);
 // Throws FatalError for the first bad piece of geometry in spec (called by
 // generateParticles; exposed for utilities that only check a case).
 void checkParticleSetupSpec(const ParticleSetupSpec& spec);
+
+// How far the lattice point p = ((i + 1/2) dx, (j + 1/2) dx) moves up (+) or
+// down (-) when spec.bedFittedLattice is set, 0 otherwise.  The bed beneath
+// p is the highest crossing, below p, of the vertical line through p with a
+// wall edge that has the fluid above it (a floor: not a vertical edge, not a
+// ceiling); with that crossing at y_b the shift is y_b - dx round(y_b / dx),
+// at most dx/2 either way, which puts the column's points at
+// y_b + (k + 1/2) dx.  No floor beneath p: no shift.  The columns stay
+// vertical, so each point still stands for an area dx^2 (a sheared lattice);
+// over a slope of angle a the lowest point is (dx/2) cos a from the wall
+// line and about dx from the wall particles facing it.  The shift is the
+// same for every point of a column over one floor, so a column's points stay
+// dx apart; where neighbouring columns' floors are at heights differing by
+// more than dx/2 modulo dx (a step), the columns are offset against each
+// other.  Meant for gentle slopes: a point within 0.99 dx of a wall particle
+// is dropped as without it, which over a slope steeper than about 1:5 takes
+// the lowest point of some columns.
+double latticeShift(const ParticleSetupSpec& spec, const Point2& p);
 
 } // namespace isph

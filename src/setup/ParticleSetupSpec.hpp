@@ -81,6 +81,11 @@ struct ParticleSetupSpec
     double density = 1000;                             // rho [kg/m^3]
     Eigen::Vector2d gravity = Eigen::Vector2d::Zero(); // g [m/s^2]
     bool hydrostaticPressure = false;
+    // bedFittedLattice: each lattice column is moved up or down (by at most
+    // dx/2) so that its points stand (k + 1/2) dx above the wall line beneath
+    // them, as they do over a flat bed on the lattice's lines (bedOffset in
+    // ParticleGenerator.hpp).
+    bool bedFittedLattice = false;
     std::optional<SolitaryWaveSpec> solitaryWave; // initialCondition { type solitaryWave; }
 };
 

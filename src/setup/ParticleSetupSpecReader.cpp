@@ -216,7 +216,7 @@ ParticleSetupSpec readParticleSetupSpec(const Dictionary& setupDict, const Dicti
     if (warnings)
     {
         setupDict.warnUnknownKeywords({"spacing", "domain", "hydrostaticPressure", "dummyLayers",
-                                       "fluid", "walls", "initialCondition"},
+                                       "bedFittedLattice", "fluid", "walls", "initialCondition"},
                                       *warnings);
     }
 
@@ -235,6 +235,7 @@ ParticleSetupSpec readParticleSetupSpec(const Dictionary& setupDict, const Dicti
     spec.domainMax = point2(domain.get<Eigen::Vector3d>("max"));
 
     spec.hydrostaticPressure = setupDict.getOrDefault<bool>("hydrostaticPressure", false);
+    spec.bedFittedLattice = setupDict.getOrDefault<bool>("bedFittedLattice", false);
 
     const double ratio = sphSchemes.get<double>("smoothingLengthRatio");
     if (!(ratio > 0))

@@ -3,6 +3,7 @@
 #include "core/FatalError.hpp"
 #include "particles/ParticleSet.hpp"
 #include "setup/HydrostaticInitialiser.hpp"
+#include "setup/ParticleGenerator.hpp"
 
 #include <gsl/gsl_errno.h>
 #include <gsl/gsl_math.h>
@@ -326,10 +327,13 @@ std::vector<std::pair<long, long>> solitaryWaveLattice(const ParticleSetupSpec& 
             continue;
         }
         const double top = wave.stillWaterLevel + sw.eta(x);
+        // The lattice points of the column, moved as the still water's are
+        // (bedFittedLattice): the shift is the column's, whatever the height.
+        const double shift = latticeShift(spec, Point2(x, wave.stillWaterLevel));
         for (long j = static_cast<long>(std::floor(wave.stillWaterLevel / dx)) - 1;
-             (j + 0.5) * dx < top; ++j)
+             (j + 0.5) * dx + shift < top; ++j)
         {
-            const double y = (j + 0.5) * dx;
+            const double y = (j + 0.5) * dx + shift;
             if (y >= wave.stillWaterLevel)
             {
                 cells.push_back({j, i});

@@ -93,7 +93,8 @@ double beachToe(const ParticleSetupSpec& spec);
 // Throws FatalError when the wave does not fit the geometry (see above).
 void checkSolitaryWave(const ParticleSetupSpec& spec);
 
-// Lattice cells (j, i) (points ((i+1/2) dx, (j+1/2) dx)) between the
+// Lattice cells (j, i) (points ((i+1/2) dx, (j+1/2) dx), moved by
+// latticeShift when the lattice is fitted to the bed) between the
 // still-water level and the surface, over still water.
 std::vector<std::pair<long, long>> solitaryWaveLattice(const ParticleSetupSpec& spec);
 

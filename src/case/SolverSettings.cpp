@@ -91,7 +91,7 @@ SolverSettings readSolverSettings(const std::filesystem::path& caseDir, scalar s
                                  "pressureSource", "densitySourceWeight", "shifting",
                                  "wallCollision", "dryWallPressure", "surfacePressureGradient",
                                  "surfaceDensitySource", "freeSurfaceDetection",
-                                 "freeSurfacePositionDivergence"},
+                                 "freeSurfacePositionDivergence", "freeSurfaceGapDensityRatio"},
                                 warnings);
     s.pressureSource = schemes.getWordOrDefault(
         "pressureSource", {"densityInvariant", "mixed", "velocityDivergence"}, "densityInvariant");
@@ -153,6 +153,12 @@ SolverSettings readSolverSettings(const std::filesystem::path& caseDir, scalar s
             throw FatalError(schemes.location("freeSurfacePositionDivergence") +
                              ": keyword 'freeSurfacePositionDivergence': expected a value in (0, " +
                              std::to_string(dim) + ")");
+        s.model.freeSurfaceGapRatio = schemes.getOrDefault<double>("freeSurfaceGapDensityRatio", 0);
+        if (!(s.model.freeSurfaceGapRatio >= 0 &&
+              s.model.freeSurfaceGapRatio <= s.model.freeSurfaceRatio))
+            throw FatalError(schemes.location("freeSurfaceGapDensityRatio") +
+                             ": keyword 'freeSurfaceGapDensityRatio': expected a value in [0, "
+                             "freeSurfaceDensityRatio]");
     }
 
     if (!(spacing > 0))

@@ -61,8 +61,9 @@ std::size_t DensityAndDivergenceDetector::detect(ParticleSet& p, const Neighbour
     for (std::size_t a = 0; a < n; ++a)
     {
         // The sum is only needed where the density test fires (a few percent).
-        const bool surface = p.type[a] != dummy && p.density[a] < threshold_ &&
-                             positionDivergence(p, nl, a) < divergenceThreshold_;
+        const bool surface =
+            p.type[a] != dummy && p.density[a] < threshold_ &&
+            (p.density[a] < gapFloor_ || positionDivergence(p, nl, a) < divergenceThreshold_);
         p.freeSurface[a] = surface ? 1 : 0;
         if (surface && isFluid(p.type[a]))
             ++fluidOnSurface;

@@ -52,14 +52,20 @@ private:
 // 0.9904 rho0) and 1.28 for the surface row: a particle that passes the
 // density test stays interior when div r >= divergenceThreshold.  With m / rho0
 // (rather than m / rho_b) a uniformly sparse spray blob is not mistaken for a
-// full support.
+// full support.  Optionally only a small deficit counts as a gap: below
+// gapDensityRatio rho0 a particle stays on the surface.  Off (0) by default:
+// in the dam break the particles kept interior below 0.9 rho0 matter (with
+// a floor of 0.9 or 0.97 the bed probe's step-to-step RMS went back from
+// 0.07 to 0.39 rho g a); a disordered start (every particle moved by 10-20%
+// dx, deficits up to 16%) needs them as pressure relief (docs/stability.md).
 class DensityAndDivergenceDetector final : public FreeSurfaceDetector
 {
 public:
     DensityAndDivergenceDetector(scalar beta, scalar rho0, scalar divergenceThreshold,
-                                 const SmoothingKernel& kernel, scalar mass)
-        : threshold_(beta * rho0), divergenceThreshold_(divergenceThreshold), kernel_(kernel),
-          mass_(mass), rho0_(rho0)
+                                 const SmoothingKernel& kernel, scalar mass,
+                                 scalar gapDensityRatio = 0)
+        : threshold_(beta * rho0), gapFloor_(gapDensityRatio * rho0),
+          divergenceThreshold_(divergenceThreshold), kernel_(kernel), mass_(mass), rho0_(rho0)
     {
     }
     std::size_t detect(ParticleSet& particles, const NeighbourList& neighbours) const override;
@@ -70,6 +76,7 @@ public:
 
 private:
     scalar threshold_;
+    scalar gapFloor_;
     scalar divergenceThreshold_;
     SmoothingKernel kernel_;
     scalar mass_;

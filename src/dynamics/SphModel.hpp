@@ -21,6 +21,7 @@ struct SphModel
     // > 0: the density test is confirmed by div r < this (see
     // DensityAndDivergenceDetector); 0: the density test alone.
     scalar freeSurfaceDivergence = 0;
+    scalar freeSurfaceGapRatio = 0; // ... for rho* >= this rho0 only (0: any)
 
     // The source of the pressure Poisson equation,
     //   -div(grad P / rho) = densitySourceWeight (rho* - rho0)/(rho0 dt^2) - [div u*/dt],

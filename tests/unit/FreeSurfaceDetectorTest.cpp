@@ -5,10 +5,13 @@
 //  - the position divergence is 2.02 (cubic spline, h = 1.3 dx) inside,
 //    1.28 on a flat edge, 1.90 on the row below it (the numbers quoted in
 //    FreeSurfaceDetector.hpp);
-//  - with one particle taken out of the middle (a gap in a disordered
-//    flow) its nearest neighbours drop to 0.88 rho0, so the density test
-//    alone makes them Dirichlet particles deep inside the water, while the
-//    divergence test keeps them interior.
+//  - with one particle in the middle moved by 0.1 dx (a gap in a
+//    disordered flow) the neighbour it left drops to 0.98 rho0, so the
+//    density test alone makes it a Dirichlet particle deep inside the water,
+//    while the divergence test keeps it interior;
+//  - a particle taken out altogether leaves its neighbours at 0.88 rho0:
+//    interior by default, on the surface (pressure relief) with a gap floor
+//    of 0.97.
 #include "TestModel.hpp"
 
 #include "dynamics/DensitySummation.hpp"
@@ -30,8 +33,9 @@ struct Block
     ParticleSet particles;
     NeighbourList neighbours;
 
-    // skip: the lattice index (i, j) left out (a gap), or (-1, -1).
-    explicit Block(int skipI = -1, int skipJ = -1)
+    // (skipI, skipJ): the lattice index left out, or moved by `shift` dx in
+    // x when shift is not 0.
+    explicit Block(int skipI = -1, int skipJ = -1, scalar shift = 0)
     {
         const scalar dx = model.spacing;
         particles.spacing = dx;
@@ -39,10 +43,10 @@ struct Block
         for (int i = 0; i < n; ++i)
             for (int j = 0; j < n; ++j)
             {
-                if (i == skipI && j == skipJ)
+                if (i == skipI && j == skipJ && shift == 0)
                     continue;
                 Vector r = Vector::Zero();
-                r[0] = (i + 0.5) * dx;
+                r[0] = (i + 0.5 + (i == skipI && j == skipJ ? shift : 0)) * dx;
                 r[1] = (j + 0.5) * dx;
                 particles.add(r, ParticleType::fluid, id++, Vector::Zero(), 0, model.rho0);
             }
@@ -63,9 +67,10 @@ struct Block
         return 0;
     }
 
-    DensityAndDivergenceDetector divergenceDetector() const
+    DensityAndDivergenceDetector divergenceDetector(scalar gapFloor = 0) const
     {
-        return DensityAndDivergenceDetector(0.99, model.rho0, 1.5, model.kernel, model.mass);
+        return DensityAndDivergenceDetector(0.99, model.rho0, 1.5, model.kernel, model.mass,
+                                            gapFloor);
     }
 };
 
@@ -116,10 +121,11 @@ TEST(FreeSurfaceDetector, PositionDivergenceOfAFullAndATruncatedSupport)
 
 TEST(FreeSurfaceDetector, AGapInsideTheWaterIsNotAFreeSurface)
 {
-    Block block(15, 15);
+    Block block(15, 15, -0.1);
     ParticleSet& p = block.particles;
     const std::size_t neighbour = block.at(16, 15);
-    ASSERT_LT(p.density[neighbour], 0.9 * block.model.rho0); // the density test fires
+    ASSERT_LT(p.density[neighbour], 0.99 * block.model.rho0); // the density test fires
+    ASSERT_GT(p.density[neighbour], 0.97 * block.model.rho0);
 
     DensityThresholdDetector(0.99, block.model.rho0).detect(p, block.neighbours);
     EXPECT_EQ(p.freeSurface[neighbour], 1);
@@ -127,4 +133,16 @@ TEST(FreeSurfaceDetector, AGapInsideTheWaterIsNotAFreeSurface)
     const std::size_t onSurface = block.divergenceDetector().detect(p, block.neighbours);
     EXPECT_EQ(p.freeSurface[neighbour], 0);
     EXPECT_EQ(onSurface, static_cast<std::size_t>(4 * n - 4)); // the outer row only
+}
+
+TEST(FreeSurfaceDetector, AMissingParticleLeavesPressureReliefBelowTheGapFloor)
+{
+    Block block(15, 15);
+    ParticleSet& p = block.particles;
+    const std::size_t neighbour = block.at(16, 15);
+    ASSERT_LT(p.density[neighbour], 0.9 * block.model.rho0);
+    block.divergenceDetector().detect(p, block.neighbours);
+    EXPECT_EQ(p.freeSurface[neighbour], 0);
+    block.divergenceDetector(0.97).detect(p, block.neighbours);
+    EXPECT_EQ(p.freeSurface[neighbour], 1);
 }

@@ -28,9 +28,9 @@ std::size_t DensityThresholdDetector::detect(ParticleSet& p, const NeighbourList
 std::unique_ptr<FreeSurfaceDetector> makeFreeSurfaceDetector(const SphModel& model)
 {
     if (model.freeSurfaceDivergence > 0)
-        return std::make_unique<DensityAndDivergenceDetector>(model.freeSurfaceRatio, model.rho0,
-                                                              model.freeSurfaceDivergence,
-                                                              model.kernel, model.mass);
+        return std::make_unique<DensityAndDivergenceDetector>(
+            model.freeSurfaceRatio, model.rho0, model.freeSurfaceDivergence, model.kernel,
+            model.mass, model.freeSurfaceGapRatio);
     return std::make_unique<DensityThresholdDetector>(model.freeSurfaceRatio, model.rho0);
 }
 

@@ -67,11 +67,11 @@ isph_dam_break_tests(fast fast
 
 # Solitary-wave run-up validation (issue #5): tutorials/solitaryWaveRunup
 # against Synolakis' laboratory profiles, H/d = 0.28, 1:19.85 beach.
-#   label "validation": the tutorial, dx = d/20 (9124 fluid particles), to
-#     t sqrt(g/d) = 65 (about 15 minutes on one thread); a finished run with
+#   label "validation": the tutorial, dx = d/20 (9311 fluid particles), to
+#     t sqrt(g/d) = 65 (8-15 minutes on one thread); a finished run with
 #     the same dictionaries in the build folder is only post-processed again.
-#   label "solver" (in the default suite): dx = d/8 (1421 fluid particles), to
-#     t sqrt(g/d) = 20 (about half a minute on one thread), looser bounds.
+#   label "solver" (in the default suite): dx = d/8 (1485 fluid particles), to
+#     t sqrt(g/d) = 20 (about 10 s on one thread), looser bounds.
 set(ISPH_SOLITARY_SCRIPT "${CMAKE_CURRENT_SOURCE_DIR}/solitaryWaveRunup.sh")
 
 function(isph_solitary_wave_tests variant label)
@@ -106,7 +106,9 @@ endfunction()
 #    x0 to its t sqrt(g/d) = 20 place; the laboratory's points near the
 #    crest are 0.25-0.6 d apart).
 #  rms T:bound: RMS of eta/d - eta_lab/d over the laboratory points inside
-#    the wet simulated range, below 0.04 (the crest bound) before breaking.
+#    the wet simulated range, below 0.04 (the crest bound) at every
+#    laboratory time from 10 to 30 (issue #5's 10-30; measured 0.019-0.038
+#    with the tutorial's lattice and viscosity table).
 #  report: RMS and max at every laboratory time (printed, no bound).
 #  runup ref:tol: the maximum R/d within 0.1 of the laboratory's 0.46 (the
 #    highest wet point of Synolakis' profiles, x/d = 8.43 at T = 40; the
@@ -114,15 +116,18 @@ endfunction()
 isph_solitary_wave_tests(full validation
   crest:15:0.04:1.0
   crest:20:0.04:1.0
+  rms:10:0.04
   rms:15:0.04
   rms:20:0.04
+  rms:25:0.04
+  rms:30:0.04
   report
   runup:0.46:0.1)
 
-# Coarse variant, dx = d/8: the wave is 2.2 spacings high and loses much of
-# its height to the viscosity over 20 d of travel, so only its timing is held
-# close: crest position within 2 d, height within 0.2 d (five times the full
-# bound), RMS below 0.15.
+# Coarse variant, dx = d/8: the wave is 2.2 spacings high and loses a third
+# of its height over 20 d of travel at that resolution (crest 0.22 d at
+# t sqrt(g/d) = 15 and 20), so only its timing is held close: crest position
+# within 2 d, height within 0.2 d (five times the full bound), RMS below 0.15.
 isph_solitary_wave_tests(fast solver
   crest:15:0.2:2.0
   crest:20:0.2:2.0

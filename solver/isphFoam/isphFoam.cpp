@@ -7,6 +7,7 @@
 // gradient.  This file reads like the algorithm; the pieces are in
 // ProjectionStep, the operators in the library.
 #include "RunLog.hpp"
+#include "dynamics/MechanicalEnergy.hpp"
 #include "dynamics/ProjectionStep.hpp"
 
 #include "case/Application.hpp"
@@ -21,6 +22,7 @@
 
 #include <cmath>
 #include <iostream>
+#include <sstream>
 
 using namespace isph;
 
@@ -93,6 +95,13 @@ int main(int argc, char* argv[])
                                        ? startState.fieldScalars.at("maxAcceleration")
                                        : model.g.norm();
 
+            // The energy guard's reference: the start of this run.
+            const scalar datum = lowestFluidHeight(fields.particles, model.g);
+            const MechanicalEnergy startEnergy =
+                mechanicalEnergy(fields.particles, model.mass, model.g, datum);
+            const scalar energyScale =
+                startEnergy.potential > 0 ? startEnergy.potential : startEnergy.total();
+
             ParticleSet lastGood;
             double lastGoodTime = t;
             label step = 0;
@@ -156,6 +165,23 @@ int main(int argc, char* argv[])
                 {
                     const std::size_t escaped = removeEscapedParticles(fields, *settings.domain);
                     log.escaped(escaped);
+                }
+                if (control.maxEnergyGrowth > 0 && energyScale > 0)
+                {
+                    const scalar growth =
+                        (mechanicalEnergy(fields.particles, model.mass, model.g, datum).total() -
+                         startEnergy.total()) /
+                        energyScale;
+                    if (growth > control.maxEnergyGrowth)
+                    {
+                        std::ostringstream cause;
+                        cause << "the mechanical energy rose by " << growth
+                              << " of the start's potential energy (maxEnergyGrowth "
+                              << control.maxEnergyGrowth << " in " << control.file
+                              << "): the scheme is unstable for this case (for a disordered "
+                                 "start try pressureSource mixed; else a smaller maxCo)";
+                        stopWithError(cause.str());
+                    }
                 }
                 log.endStep(report);
                 last = report;

@@ -43,9 +43,10 @@ std::string availableTimes(const std::vector<TimeDirectory>& times)
 const std::set<std::string>& RunControl::knownKeywords()
 {
     static const std::set<std::string> keys{
-        "application",    "startFrom",     "startTime",      "stopAt",     "endTime",
-        "deltaT",         "writeControl",  "writeInterval",  "purgeWrite", "writeFormat",
-        "writePrecision", "timePrecision", "adjustTimeStep", "maxCo",      "maxDeltaT"};
+        "application",    "startFrom",   "startTime",      "stopAt",
+        "endTime",        "deltaT",      "writeControl",   "writeInterval",
+        "purgeWrite",     "writeFormat", "writePrecision", "timePrecision",
+        "adjustTimeStep", "maxCo",       "maxDeltaT",      "maxEnergyGrowth"};
     return keys;
 }
 
@@ -141,6 +142,12 @@ RunControl RunControl::fromDictionary(const Dictionary& dict, std::ostream& warn
     if (!(rc.maxDeltaT > 0))
     {
         badValue(dict, "maxDeltaT", "must be positive", rc.maxDeltaT);
+    }
+    rc.maxEnergyGrowth = dict.getOrDefault<double>("maxEnergyGrowth", 0.1);
+    if (!(rc.maxEnergyGrowth >= 0))
+    {
+        badValue(dict, "maxEnergyGrowth", "must be zero (no guard) or positive",
+                 rc.maxEnergyGrowth);
     }
     return rc;
 }

@@ -16,6 +16,7 @@
 //   adjustTimeStep  yes;
 //   maxCo           0.25;
 //   maxDeltaT       1e-3;
+//   maxEnergyGrowth 0.1;            // isphFoam's guard, see below
 #include "case/TimeDirectories.hpp"
 #include "io/ParticleFile.hpp"
 
@@ -69,6 +70,11 @@ struct RunControl
     bool adjustTimeStep = false;
     double maxCo = 1;
     double maxDeltaT = std::numeric_limits<double>::max();
+    // The run stops (after writing the last good state) when the fluid's
+    // mechanical energy rises above its start by more than this fraction of
+    // the start's potential energy: the flow is dissipative, so such a rise
+    // is the scheme going unstable (see MechanicalEnergy).  0: no guard.
+    double maxEnergyGrowth = 0.1;
 
     // The controlDict file as named in messages.
     std::string file;

@@ -158,6 +158,25 @@ TEST(BadInput, ControlDictErrorNamesFileLineAndKeyword)
     EXPECT_NE(log.find("keyword 'endTime'"), std::string::npos) << log;
 }
 
+// The energy guard: with maxEnergyGrowth set below the coarse dam break's
+// own numerical energy rise (about 2e-4 of its potential energy), the run
+// stops with exit 1 and the cause, the last good state is on disk and
+// finite.  (At its default, 0.1, the guard stops a jittered start under the
+// density-invariant source, docs/stability.md.)
+TEST(EnergyGuard, StopsARunWhoseEnergyRisesAndSaysWhy)
+{
+    ScratchCase c = coarseDamBreak("EnergyGuard", 0.3, 0.1);
+    c.set("system/controlDict", "maxCo", "0.2; maxEnergyGrowth 1e-6");
+    ASSERT_EQ(c.run("particleSetup"), 0);
+    EXPECT_EQ(c.run("isphFoam"), 1);
+    const std::string log = c.log("isphFoam");
+    EXPECT_NE(log.find("particles: the mechanical energy rose by"), std::string::npos) << log;
+    EXPECT_NE(log.find("maxEnergyGrowth 1e-06 in"), std::string::npos) << log;
+    EXPECT_NE(log.find("Wrote the last good state to"), std::string::npos) << log;
+    for (const TimeDirectory& t : listTimeDirectories(c.dir()))
+        EXPECT_TRUE(allFinite(readParticleFile(t.particleFile()))) << t.name;
+}
+
 // A scheme keyword with a value out of range: the file, the line and the
 // keyword, and the range expected.
 TEST(BadInput, SurfaceDivergenceOutOfRangeNamesKeywordAndRange)

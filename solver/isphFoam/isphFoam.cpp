@@ -116,6 +116,11 @@ int main(int argc, char* argv[])
                     const std::string name = output.write(good);
                     std::cout << "Wrote the last good state to " << name << "\n";
                 }
+                else
+                {
+                    std::cout << "The last good state, time " << lastGoodTime
+                              << ", is already written\n";
+                }
                 throw FatalError("step " + std::to_string(step) + ", time " + std::to_string(t) +
                                  ", " + std::to_string(fields.particles.size()) +
                                  " particles: " + cause);

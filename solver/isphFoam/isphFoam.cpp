@@ -7,6 +7,7 @@
 // gradient.  This file reads like the algorithm; the pieces are in
 // ProjectionStep, the operators in the library.
 #include "RunLog.hpp"
+#include "dynamics/DensityRate.hpp"
 #include "dynamics/MechanicalEnergy.hpp"
 #include "dynamics/ProjectionStep.hpp"
 
@@ -76,6 +77,7 @@ int main(int argc, char* argv[])
 
             TimeStepSettings stepSettings;
             stepSettings.adjustable = control.adjustTimeStep;
+            stepSettings.maxDensityChange = control.maxDensityChange;
             // A restart continues the step sequence it left (the last deltaT is in the file).
             stepSettings.deltaT = control.adjustTimeStep && startState.fieldScalars.count("deltaT")
                                       ? startState.fieldScalars.at("deltaT")
@@ -133,7 +135,7 @@ int main(int argc, char* argv[])
             {
                 const scalar nu = settings.viscosity.at(t);
                 const TimeStepChoice choice =
-                    timeStep.choose(last.maxSpeed, last.maxAcceleration, nu);
+                    timeStep.choose(last.maxSpeed, last.maxAcceleration, nu, last.maxDensityRate);
                 const double dt = schedule.adjustDeltaT(t, choice.deltaT);
                 if (!(dt >= stepSettings.minDeltaT))
                 {
@@ -162,6 +164,9 @@ int main(int argc, char* argv[])
                                   report.solve.message + ")");
                 }
                 correct(fields, model, dt, report);
+                if (control.maxDensityChange > 0)
+                    report.maxDensityRate =
+                        maxDensityRate(fields.particles, fields.neighbours, model);
                 if (!allFinite(fields.particles))
                 {
                     stopWithError("the solution is no longer finite (NaN or infinity)");

@@ -149,6 +149,12 @@ RunControl RunControl::fromDictionary(const Dictionary& dict, std::ostream& warn
         badValue(dict, "maxEnergyGrowth", "must be zero (no guard) or positive",
                  rc.maxEnergyGrowth);
     }
+    rc.maxDensityChange = dict.getOrDefault<double>("maxDensityChange", 0);
+    if (!(rc.maxDensityChange >= 0 && rc.maxDensityChange < 1))
+    {
+        badValue(dict, "maxDensityChange", "must be in [0, 1) (0: no density-change limit)",
+                 rc.maxDensityChange);
+    }
     return rc;
 }
 

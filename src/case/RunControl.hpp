@@ -17,6 +17,7 @@
 //   maxCo           0.25;
 //   maxDeltaT       1e-3;
 //   maxEnergyGrowth 0.1;            // isphFoam's guard, see below
+//   maxDensityChange 0.03;          // a time-step limit, off unless given
 #include "case/TimeDirectories.hpp"
 #include "io/ParticleFile.hpp"
 
@@ -75,6 +76,9 @@ struct RunControl
     // the start's potential energy: the flow is dissipative, so such a rise
     // is the scheme going unstable (see MechanicalEnergy).  0: no guard.
     double maxEnergyGrowth = 0.1;
+    // adjustTimeStep: the step also keeps dt |D rho/Dt| / rho0 below this
+    // (the predictor's compression at impacts; see DensityRate).  0: off.
+    double maxDensityChange = 0;
 
     // The controlDict file as named in messages.
     std::string file;

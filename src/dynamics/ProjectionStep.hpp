@@ -54,6 +54,7 @@ struct StepReport
     scalar maxDensityDeviation = 0; // |rho* - rho0|/rho0 over fluid particles not on the surface
     scalar maxSpeed = 0;            // after the correction
     scalar maxAcceleration = 0;     // |u_new - u_old| / dt
+    scalar maxDensityRate = 0;      // max |D rho/Dt| / rho0 after the correction (if asked for)
     std::size_t pinnedUnknowns = 0; // in floating groups, set to P = 0
     bool neighboursRebuilt = false;
     scalar maxShift = 0;          // largest particle shift, in dx (shifting on)

@@ -6,7 +6,7 @@
 namespace isph
 {
 
-TimeStepChoice TimeStepControl::choose(scalar uMax, scalar aMax, scalar nu)
+TimeStepChoice TimeStepControl::choose(scalar uMax, scalar aMax, scalar nu, scalar densityRate)
 {
     if (!s_.adjustable)
         return {s_.deltaT, "fixed"};
@@ -23,6 +23,8 @@ TimeStepChoice TimeStepControl::choose(scalar uMax, scalar aMax, scalar nu)
         limit(0.125 * h_ * h_ / nu, "viscous");
     if (aMax > 0)
         limit(0.25 * std::sqrt(h_ / aMax), "body force");
+    if (s_.maxDensityChange > 0 && densityRate > 0)
+        limit(s_.maxDensityChange / densityRate, "density change");
     limit(s_.maxGrowth * previous_, "growth");
     return c;
 }

@@ -1,8 +1,10 @@
 #pragma once
 // The adaptive time step: the smallest of the Courant limit (a particle moves
 // at most maxCo spacings a step), the viscous limit 0.125 h^2/nu, the
-// body-force limit 0.25 sqrt(h/|a|max) and maxDeltaT, growing by at most 20%
-// a step.  With a fixed step, deltaT is used as given.
+// body-force limit 0.25 sqrt(h/|a|max), the density-change limit
+// maxDensityChange / max(|D rho/Dt| / rho0) when it is on (see DensityRate)
+// and maxDeltaT, growing by at most 20% a step.  With a fixed step, deltaT
+// is used as given.
 #include "core/Types.hpp"
 
 #include <string>
@@ -17,13 +19,15 @@ struct TimeStepSettings
     scalar maxCo = 0.2;
     scalar maxDeltaT = 1e300;
     scalar maxGrowth = 1.2;
-    scalar minDeltaT = 1e-10; // below this the run stops: the step has collapsed
+    scalar minDeltaT = 1e-10;    // below this the run stops: the step has collapsed
+    scalar maxDensityChange = 0; // > 0: the density-change limit is on
 };
 
 struct TimeStepChoice
 {
     scalar deltaT = 0;
-    std::string limitedBy; // "Courant", "viscous", "body force", "maxDeltaT", "growth", "fixed"
+    std::string limitedBy; // "Courant", "viscous", "body force", "density change",
+                           // "maxDeltaT", "growth", "fixed"
 };
 
 class TimeStepControl
@@ -35,8 +39,9 @@ public:
     }
 
     // Chooses the next step from the current maximum speed, the maximum
-    // acceleration of the last step and the viscosity.
-    TimeStepChoice choose(scalar uMax, scalar aMax, scalar nu);
+    // acceleration of the last step, the viscosity and the largest
+    // |D rho/Dt| / rho0 (used only with maxDensityChange).
+    TimeStepChoice choose(scalar uMax, scalar aMax, scalar nu, scalar densityRate = 0);
 
     // The Courant number max |u| dt / dx that a step of dt gives.
     scalar courant(scalar uMax, scalar dt) const { return uMax * dt / spacing_; }

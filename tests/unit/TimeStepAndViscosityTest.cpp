@@ -35,6 +35,23 @@ TEST(TimeStepControl, TakesTheSmallestLimitAndNamesIt)
     EXPECT_DOUBLE_EQ(c.courant(4, 1e-3), 0.2);
 }
 
+TEST(TimeStepControl, DensityChangeLimitOnlyWhenAskedFor)
+{
+    TimeStepSettings s;
+    s.deltaT = 1;
+    s.maxCo = 0.2;
+    s.maxDeltaT = 1e-2;
+    TimeStepControl off(s, 0.02, 0.026);
+    EXPECT_EQ(off.choose(4, 0, 0, 1e3).limitedBy, "Courant"); // off: the rate is ignored
+    s.maxDensityChange = 0.03;
+    TimeStepControl on(s, 0.02, 0.026);
+    // 0.03 / 100 per second = 3e-4 s, below the Courant limit 1e-3 s.
+    const TimeStepChoice a = on.choose(4, 0, 0, 100);
+    EXPECT_NEAR(a.deltaT, 3e-4, 1e-15);
+    EXPECT_EQ(a.limitedBy, "density change");
+    EXPECT_EQ(on.choose(4, 0, 0, 10).limitedBy, "Courant"); // 3e-3 s: not the smallest
+}
+
 TEST(TimeStepControl, GrowsByAtMostTwentyPercentAndFixedStepsStayFixed)
 {
     TimeStepSettings s;

@@ -107,7 +107,7 @@ endfunction()
 #    crest are 0.25-0.6 d apart).
 #  rms T:bound: RMS of eta/d - eta_lab/d over the laboratory points inside
 #    the wet simulated range, below 0.04 (the crest bound) at every
-#    laboratory time from 10 to 30 (issue #5's 10-30; measured 0.019-0.038
+#    laboratory time from 10 to 30 (issue #5's 10-30; measured 0.017-0.035
 #    with the tutorial's lattice and viscosity table).
 #  report: RMS and max at every laboratory time (printed, no bound).
 #  runup ref:tol: the maximum R/d within 0.1 of the laboratory's 0.46 (the
@@ -125,7 +125,7 @@ isph_solitary_wave_tests(full validation
   runup:0.46:0.1)
 
 # Coarse variant, dx = d/8: the wave is 2.2 spacings high and loses a third
-# of its height over 20 d of travel at that resolution (crest 0.22 d at
+# of its height over 20 d of travel at that resolution (crest 0.22-0.24 d at
 # t sqrt(g/d) = 15 and 20), so only its timing is held close: crest position
 # within 2 d, height within 0.2 d (five times the full bound), RMS below 0.15.
 isph_solitary_wave_tests(fast solver

@@ -17,7 +17,8 @@ constexpr scalar pivotTolerance = 1e-12;
 
 std::string IncompleteCholeskyPreconditioner::name() const
 {
-    const std::string base = fill_ == Fill::diagonal ? "DIC" : "IC0";
+    const std::string base =
+        fill_ == Fill::diagonal ? "DIC" : (fill_ == Fill::zero ? "IC0" : "MIC0");
     return blockPerThread_ ? "block" + base : base;
 }
 
@@ -41,7 +42,7 @@ bool IncompleteCholeskyPreconditioner::build(const SparseMatrix& A,
     lowerBegin_.resize(static_cast<std::size_t>(n));
     upperEnd_.resize(static_cast<std::size_t>(n));
     reciprocalD_.resize(static_cast<std::size_t>(n));
-    if (fill_ == Fill::zero)
+    if (fill_ != Fill::diagonal)
     {
         factor_.assign(a, a + outer[n]);
         transposed_.resize(static_cast<std::size_t>(outer[n]));
@@ -69,7 +70,7 @@ bool IncompleteCholeskyPreconditioner::build(const SparseMatrix& A,
                 std::lower_bound(inner_ + d + 1, inner_ + outer[i + 1], last) - inner_);
         }
         bool blockAsymmetric = false;
-        if (fill_ == Fill::zero)
+        if (fill_ != Fill::diagonal)
         {
             // The in-block lower entries of row j are met in increasing
             // column order when the upper entries (i, j) are walked by row i.
@@ -148,6 +149,7 @@ long IncompleteCholeskyPreconditioner::factoriseBlock(std::size_t b, const scala
         for (int p = begin; p < d; ++p)
             position[inner_[p]] = p;
         scalar pivot = a[d];
+        scalar dropped = 0; // MIC0: the fill-in left out of row i
         for (int p = begin; p < d; ++p)
         {
             const int k = inner_[p];
@@ -160,13 +162,22 @@ long IncompleteCholeskyPreconditioner::factoriseBlock(std::size_t b, const scala
                 if (j >= i)
                     break;
                 const int target = position[j];
+                const scalar update = lik * l[transposed_[static_cast<std::size_t>(q)]];
                 if (target >= 0)
-                    l[target] -= lik * l[transposed_[static_cast<std::size_t>(q)]];
+                    l[target] -= update;
+                else
+                    dropped += update;
             }
             pivot -= lik * l[p];
         }
         for (int p = begin; p < d; ++p)
             position[inner_[p]] = -1;
+        if (fill_ == Fill::modified)
+        {
+            const scalar compensated = pivot - 0.97 * dropped;
+            if (compensated > 0.25 * pivot)
+                pivot = compensated;
+        }
         if (!(pivot > pivotTolerance * a[d]))
             return i;
         rD[i] = 1 / pivot;

@@ -8,8 +8,13 @@
 //   IC0  incomplete Cholesky with zero fill: the off-diagonals are modified
 //        as well, l_ij = a_ij - sum_{k<j} l_ik l_jk / d_k, so that M agrees
 //        with A on A's whole pattern.  A stronger M for a costlier build.
+//   MIC0 modified IC(0): the fill-in IC(0) drops from row i is moved onto its
+//        diagonal (times 0.97, Bridson's relaxation), so that M keeps A's row
+//        sums; for Poisson matrices that cuts the iterations further.  A
+//        pivot the compensation would take below a quarter of its IC(0)
+//        value keeps the IC(0) value.
 //
-// Both as one block per thread ("blockDIC", "blockIC0"): the couplings
+// Each also as one block per thread ("blockDIC", "blockIC0", "blockMIC0"): the couplings
 // between the threads' contiguous row ranges are dropped (block Jacobi), so
 // the build and the two triangular sweeps run in parallel.  The particles
 // are cell-sorted, so the ranges are strips of the domain and few couplings
@@ -25,7 +30,8 @@ public:
     enum class Fill
     {
         diagonal, // DIC
-        zero      // IC(0)
+        zero,     // IC(0)
+        modified  // MIC(0)
     };
 
     IncompleteCholeskyPreconditioner(Fill fill, bool blockPerThread)

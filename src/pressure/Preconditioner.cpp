@@ -9,8 +9,8 @@ namespace isph
 
 const std::vector<std::string>& Preconditioner::names()
 {
-    static const std::vector<std::string> list{"none",     "diagonal", "DIC",
-                                               "blockDIC", "IC0",      "blockIC0"};
+    static const std::vector<std::string> list{"none", "diagonal", "DIC",  "blockDIC",
+                                               "IC0",  "blockIC0", "MIC0", "blockMIC0"};
     return list;
 }
 
@@ -29,6 +29,10 @@ std::unique_ptr<Preconditioner> Preconditioner::New(const std::string& name)
         return std::make_unique<IC>(IC::Fill::zero, false);
     if (name == "blockIC0")
         return std::make_unique<IC>(IC::Fill::zero, true);
+    if (name == "MIC0")
+        return std::make_unique<IC>(IC::Fill::modified, false);
+    if (name == "blockMIC0")
+        return std::make_unique<IC>(IC::Fill::modified, true);
     std::string expected;
     for (const std::string& n : names())
         expected += (expected.empty() ? "" : " ") + n;

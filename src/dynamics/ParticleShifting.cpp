@@ -14,7 +14,7 @@ scalar shiftParticles(ParticleSet& p, const NeighbourList& nl, const SphModel& m
                       const ShiftingSettings& s, std::vector<Vector>& shift)
 {
     const std::size_t n = p.size();
-    const scalar rmax = model.kernel.radius();
+    const scalar r2max = model.kernel.radius() * model.kernel.radius();
     const scalar D = s.coefficient * model.kernel.h() * model.kernel.h();
     const scalar cap = s.maxShift * model.spacing;
     shift.assign(n, Vector::Zero());
@@ -30,9 +30,10 @@ scalar shiftParticles(ParticleSet& p, const NeighbourList& nl, const SphModel& m
         {
             const auto b = static_cast<std::size_t>(*it);
             const Vector rab = p.position[a] - p.position[b];
-            const scalar r = rab.norm();
-            if (r >= rmax || r == 0)
-                continue;
+            const scalar r2 = rab.squaredNorm();
+            if (r2 >= r2max || r2 == 0)
+                continue; // the square root only inside the support (the list holds a skin)
+            const scalar r = std::sqrt(r2);
             gradC += (model.mass / p.density[b] * model.kernel.dWdr(r) / r) * rab;
             if (isFluid(p.type[b]) && p.freeSurface[b])
                 nearSurface = true;

@@ -28,9 +28,10 @@ std::size_t separateFromWalls(ParticleSet& p, const NeighbourList& nl, const Sph
             if (isFluid(p.type[b]))
                 continue;
             const Vector rab = p.position[a] - p.position[b];
-            const scalar d = rab.norm();
-            if (d >= dmin || d == 0)
+            const scalar d2 = rab.squaredNorm();
+            if (d2 >= dmin * dmin || d2 == 0)
                 continue;
+            const scalar d = std::sqrt(d2);
             const Vector normal = rab / d;
             shift += (dmin - d) * normal;
             const scalar approach = p.velocity[a].dot(normal);

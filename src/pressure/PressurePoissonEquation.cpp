@@ -4,6 +4,7 @@
 #include "neighbourhood/NeighbourList.hpp"
 #include "particles/ParticleSet.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace isph
@@ -112,11 +113,12 @@ void PressurePoissonEquation::assemble(const ParticleSet& p, const NeighbourList
         if (model.compressionOnlySurfaceSource && touchesSurface[k] && densityError < 0)
             densityError = 0; // a truncated support, not expansion (see SphModel)
         // Kept interior by the divergence test although below beta rho0: a
-        // gap in a disordered support, not expansion; a full negative source
-        // there would pull the particles into it within one step.
-        if (model.freeSurfaceDivergence > 0 && densityError < 0 &&
-            p.density[a] < model.freeSurfaceRatio * model.rho0)
-            densityError = 0;
+        // gap in a disordered support, not expansion; its full deficit as a
+        // source would pull the particles into it within one step.  The
+        // source is held at the value it has at beta rho0, so that it does
+        // not jump when a particle's density crosses beta rho0.
+        if (model.freeSurfaceDivergence > 0)
+            densityError = std::max(densityError, (model.freeSurfaceRatio - 1) * model.rho0);
         b_[static_cast<Eigen::Index>(k)] =
             isolated ? 0
                      : model.densitySourceWeight * densityError * sourceScale -

@@ -97,12 +97,28 @@ int main(int argc, char* argv[])
                                        ? startState.fieldScalars.at("maxAcceleration")
                                        : model.g.norm();
 
-            // The energy guard's reference: the start of this run.
-            const scalar datum = lowestFluidHeight(fields.particles, model.g);
-            const MechanicalEnergy startEnergy =
+            // The density-change limit's rate, carried through a restart.
+            last.maxDensityRate = startState.fieldScalars.count("maxDensityRate")
+                                      ? startState.fieldScalars.at("maxDensityRate")
+                                      : 0;
+            if (control.maxDensityChange > 0 && !control.adjustTimeStep)
+                std::cerr << "--> FOAM Warning: " << control.file
+                          << ": maxDensityChange is a limit of the adjustable time step; with "
+                             "adjustTimeStep no it is not applied\n";
+
+            // The energy guard's reference: the run's first start, carried
+            // through restarts in the written states' field data.
+            const auto carried = [&](const char* key, scalar value) {
+                return startState.fieldScalars.count(key) ? startState.fieldScalars.at(key) : value;
+            };
+            const scalar datum =
+                carried("energyDatum", lowestFluidHeight(fields.particles, model.g));
+            const MechanicalEnergy here =
                 mechanicalEnergy(fields.particles, model.mass, model.g, datum);
+            const scalar startEnergy = carried("startEnergy", here.total());
             const scalar energyScale =
-                startEnergy.potential > 0 ? startEnergy.potential : startEnergy.total();
+                carried("energyScale", here.potential > 0 ? here.potential : here.total());
+            const char* scaleName = here.potential > 0 ? "potential" : "mechanical";
 
             ParticleSet lastGood;
             double lastGoodTime = t;
@@ -115,6 +131,9 @@ int main(int argc, char* argv[])
                 if (lastGoodTime > output.lastWriteTime())
                 {
                     ParticleFile good{lastGood, lastGoodTime, {}, {}};
+                    good.fieldScalars["energyDatum"] = datum;
+                    good.fieldScalars["startEnergy"] = startEnergy;
+                    good.fieldScalars["energyScale"] = energyScale;
                     const std::string name = output.write(good);
                     std::cout << "Wrote the last good state to " << name << "\n";
                 }
@@ -164,7 +183,7 @@ int main(int argc, char* argv[])
                                   report.solve.message + ")");
                 }
                 correct(fields, model, dt, report);
-                if (control.maxDensityChange > 0)
+                if (control.maxDensityChange > 0 && control.adjustTimeStep)
                     report.maxDensityRate =
                         maxDensityRate(fields.particles, fields.neighbours, model);
                 if (!allFinite(fields.particles))
@@ -180,14 +199,14 @@ int main(int argc, char* argv[])
                 {
                     const scalar growth =
                         (mechanicalEnergy(fields.particles, model.mass, model.g, datum).total() -
-                         startEnergy.total()) /
+                         startEnergy) /
                         energyScale;
                     if (growth > control.maxEnergyGrowth)
                     {
                         std::ostringstream cause;
-                        cause << "the mechanical energy rose by " << growth
-                              << " of the start's potential energy (maxEnergyGrowth "
-                              << control.maxEnergyGrowth << " in " << control.file
+                        cause << "the mechanical energy rose by " << growth << " of the start's "
+                              << scaleName << " energy (maxEnergyGrowth " << control.maxEnergyGrowth
+                              << " in " << control.file
                               << "): the scheme is unstable for this case (for a disordered "
                                  "start try pressureSource mixed; else a smaller maxCo)";
                         stopWithError(cause.str());
@@ -202,6 +221,10 @@ int main(int argc, char* argv[])
                     ParticleFile state{fields.particles, t, {}, {}};
                     state.fieldScalars["deltaT"] = dt;
                     state.fieldScalars["maxAcceleration"] = report.maxAcceleration;
+                    state.fieldScalars["maxDensityRate"] = report.maxDensityRate;
+                    state.fieldScalars["energyDatum"] = datum;
+                    state.fieldScalars["startEnergy"] = startEnergy;
+                    state.fieldScalars["energyScale"] = energyScale;
                     log.written(output.write(state), t);
                 }
                 running = !schedule.stopAfter(t, write);

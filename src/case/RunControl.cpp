@@ -43,10 +43,10 @@ std::string availableTimes(const std::vector<TimeDirectory>& times)
 const std::set<std::string>& RunControl::knownKeywords()
 {
     static const std::set<std::string> keys{
-        "application",    "startFrom",   "startTime",      "stopAt",
-        "endTime",        "deltaT",      "writeControl",   "writeInterval",
-        "purgeWrite",     "writeFormat", "writePrecision", "timePrecision",
-        "adjustTimeStep", "maxCo",       "maxDeltaT",      "maxEnergyGrowth"};
+        "application",     "startFrom",       "startTime",      "stopAt",     "endTime",
+        "deltaT",          "writeControl",    "writeInterval",  "purgeWrite", "writeFormat",
+        "writePrecision",  "timePrecision",   "adjustTimeStep", "maxCo",      "maxDeltaT",
+        "maxEnergyGrowth", "maxDensityChange"};
     return keys;
 }
 

@@ -143,7 +143,15 @@ SolverSettings readSolverSettings(const std::filesystem::path& caseDir, scalar s
         throw FatalError(schemes.location("freeSurfaceDensityRatio") +
                          ": keyword 'freeSurfaceDensityRatio': expected a value in (0, 1)");
     if (schemes.getWordOrDefault("freeSurfaceDetection", {"density", "densityAndDivergence"},
-                                 "density") == "densityAndDivergence")
+                                 "density") != "densityAndDivergence")
+    {
+        for (const char* key : {"freeSurfacePositionDivergence", "freeSurfaceGapDensityRatio"})
+            if (schemes.found(key))
+                warnings << "--> FOAM Warning: " << schemes.location(key) << ": keyword '" << key
+                         << "' is ignored: it applies to freeSurfaceDetection "
+                            "densityAndDivergence only\n";
+    }
+    else
     {
         // div r is dim for a full support, about dim/2 at a flat surface;
         // Lee et al. (2008) take 1.5 in 2D.
@@ -157,8 +165,10 @@ SolverSettings readSolverSettings(const std::filesystem::path& caseDir, scalar s
         if (!(s.model.freeSurfaceGapRatio >= 0 &&
               s.model.freeSurfaceGapRatio <= s.model.freeSurfaceRatio))
             throw FatalError(schemes.location("freeSurfaceGapDensityRatio") +
-                             ": keyword 'freeSurfaceGapDensityRatio': expected a value in [0, "
-                             "freeSurfaceDensityRatio]");
+                             ": keyword 'freeSurfaceGapDensityRatio': expected a value in [0, " +
+                             std::to_string(s.model.freeSurfaceRatio) +
+                             "] (freeSurfaceDensityRatio), found " +
+                             std::to_string(s.model.freeSurfaceGapRatio));
     }
 
     if (!(spacing > 0))

@@ -99,13 +99,23 @@ double WriteSchedule::landOn(double t, double dt, double target)
     // planningMargin below the wanted one, so that a slowly shrinking wanted
     // step is absorbed without another re-plan.
     const double tolerance = timeTolerance * std::max(1.0, std::abs(target));
+    if (!control_.adjustTimeStep)
+    {
+        // A fixed step is the user's: only split evenly when it does not fit.
+        return remaining / std::max(1.0, std::ceil(remaining / dt - timeTolerance));
+    }
     const auto stepsFor = [&](double step)
     { return std::max(1.0, std::ceil(remaining / (step * (1 - planningMargin)) - timeTolerance)); };
-    if (std::abs(plannedTarget_ - target) <= tolerance && plannedStep_ > 0 &&
-        plannedStep_ <= dt * (1 + landingAllowance))
+    if (std::abs(plannedTarget_ - target) <= tolerance && plannedStep_ > 0)
     {
         const double stepsLeft = std::max(1.0, std::round(remaining / plannedStep_));
-        if (stepsFor(dt) >= stepsLeft) // not enough growth to save a step
+        // Above the wanted step only for the last landingSteps steps before
+        // the landing: elsewhere a shrinking wanted step re-plans, which
+        // shortens the step by at most one in landingSteps + 1 (n steps
+        // become n + 1), and maxCo stays a hard limit there.
+        const double allowance = stepsLeft <= landingSteps ? landingAllowance : 0;
+        if (plannedStep_ <= dt * (1 + allowance) &&
+            stepsFor(dt) >= stepsLeft) // not enough growth to save a step
         {
             return remaining / stepsLeft;
         }

@@ -46,10 +46,13 @@ public:
     // dt (1 + landingAllowance) (up to round-off).
     double adjustDeltaT(double t, double dt);
 
-    // How much longer than wanted a planned step may be (the plan is kept
-    // rather than a short step added), and how far below the wanted step a
-    // new plan's steps are.
+    // How much longer than wanted a planned step may be within the last
+    // landingSteps steps of a plan (the plan is kept rather than a short step
+    // added), and how far below the wanted step a new plan's steps are.  A
+    // fixed step (adjustTimeStep no) is neither stretched nor shrunk, only
+    // split evenly where it does not fit.
     static constexpr double landingAllowance = 0.05;
+    static constexpr double landingSteps = 10;
     static constexpr double planningMargin = 0.02;
 
     // True once t has reached endTime (within round-off).  adjustDeltaT

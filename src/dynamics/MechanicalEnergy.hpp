@@ -1,8 +1,9 @@
 #pragma once
 // The fluid's mechanical energy, E = sum m (|u|^2/2 + |g| z), z the height
 // against gravity above a datum.  The flows isphFoam solves have no inflow
-// and are dissipative, so E can only fall; a scheme that goes unstable shows
-// up first as E rising (a jittered start under the density-invariant source
+// and are dissipative, so E should only fall (the coarse dam break gains
+// about 2e-4 of its potential energy from the discretisation); a scheme that
+// goes unstable shows up first as E rising (a jittered start under the density-invariant source
 // gained 17 times its potential energy while every field stayed finite).
 // isphFoam stops such a run with a diagnosis instead of writing garbage.
 #include "core/Types.hpp"

@@ -51,7 +51,7 @@ struct StepReport
     SolverPerformance solve;
     std::size_t freeSurfaceParticles = 0;
     std::size_t unknowns = 0;
-    scalar maxDensityDeviation = 0; // |rho* - rho0|/rho0 over fluid particles not on the surface
+    scalar maxDensityDeviation = 0; // |rho* - rho0|/rho0, interior fluid at or above beta rho0
     scalar maxSpeed = 0;            // after the correction
     scalar maxAcceleration = 0;     // |u_new - u_old| / dt
     scalar maxDensityRate = 0;      // max |D rho/Dt| / rho0 after the correction (if asked for)

@@ -8,11 +8,13 @@
 //   IC0  incomplete Cholesky with zero fill: the off-diagonals are modified
 //        as well, l_ij = a_ij - sum_{k<j} l_ik l_jk / d_k, so that M agrees
 //        with A on A's whole pattern.  A stronger M for a costlier build.
-//   MIC0 modified IC(0): the fill-in IC(0) drops from row i is moved onto its
-//        diagonal (times 0.97, Bridson's relaxation), so that M keeps A's row
-//        sums; for Poisson matrices that cuts the iterations further.  A
-//        pivot the compensation would take below a quarter of its IC(0)
-//        value keeps the IC(0) value.
+//   MIC0 modified IC(0): the fill-in IC(0) drops at (i, j), j < i, is moved
+//        onto the diagonal of the later row i (times 0.97, Bridson's
+//        relaxation); the row-by-row factorisation does not also move its
+//        mirror (j, i) onto row j, so M keeps A's row sums only in part.
+//        Measured: 12% fewer iterations than IC(0) in the dam break on two
+//        threads, 9% on a 40 x 40 Poisson matrix.  A pivot the compensation
+//        would take below a quarter of its IC(0) value keeps the IC(0) value.
 //
 // Each also as one block per thread ("blockDIC", "blockIC0", "blockMIC0"): the couplings
 // between the threads' contiguous row ranges are dropped (block Jacobi), so

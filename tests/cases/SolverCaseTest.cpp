@@ -98,23 +98,32 @@ TEST(DamBreakCoarse, RunsWithoutNaNAndKeepsFluidInsideAndFrontAdvances)
 // reproduces the uninterrupted run: same particles, positions within 1e-9 m
 // (the restart files hold the state in double precision and the time-step
 // history, so the continued run is the same computation).
-TEST(Restart, LatestTimeContinuesTheSameRun)
+namespace
 {
-    ScratchCase whole = coarseDamBreak("RestartWhole", 0.2, 0.05);
-    ASSERT_EQ(whole.run("particleSetup"), 0);
-    ASSERT_EQ(whole.run("isphFoam"), 0) << whole.log("isphFoam");
+// Runs the coarse dam break to t = 0.2 in one go and in two halves (the
+// second from latestTime) and returns the largest position difference at
+// t = 0.2.  maxCo: the controlDict value, with any further keywords after it.
+double restartMismatch(const std::string& name, const std::string& maxCo)
+{
+    ScratchCase whole = coarseDamBreak(name + "Whole", 0.2, 0.05);
+    whole.set("system/controlDict", "maxCo", maxCo);
+    EXPECT_EQ(whole.run("particleSetup"), 0);
+    EXPECT_EQ(whole.run("isphFoam"), 0) << whole.log("isphFoam");
 
-    ScratchCase parts = coarseDamBreak("RestartParts", 0.1, 0.05);
-    ASSERT_EQ(parts.run("particleSetup"), 0);
-    ASSERT_EQ(parts.run("isphFoam", "", ".1"), 0) << parts.log("isphFoam", ".1");
+    ScratchCase parts = coarseDamBreak(name + "Parts", 0.1, 0.05);
+    parts.set("system/controlDict", "maxCo", maxCo);
+    EXPECT_EQ(parts.run("particleSetup"), 0);
+    EXPECT_EQ(parts.run("isphFoam", "", ".1"), 0) << parts.log("isphFoam", ".1");
     parts.set("system/controlDict", "startFrom", "latestTime");
     parts.set("system/controlDict", "endTime", "0.2");
-    ASSERT_EQ(parts.run("isphFoam", "", ".2"), 0) << parts.log("isphFoam", ".2");
+    EXPECT_EQ(parts.run("isphFoam", "", ".2"), 0) << parts.log("isphFoam", ".2");
     EXPECT_NE(parts.log("isphFoam", ".2").find("0.1/particles.vtp"), std::string::npos);
 
     const ParticleFile a = whole.read("0.2");
     const ParticleFile b = parts.read("0.2");
-    ASSERT_EQ(a.particles.size(), b.particles.size());
+    EXPECT_EQ(a.particles.size(), b.particles.size());
+    if (a.particles.size() != b.particles.size())
+        return 1e300;
     std::vector<std::size_t> index(a.particles.size());
     for (std::size_t i = 0; i < b.particles.size(); ++i)
         index[static_cast<std::size_t>(b.particles.id[i])] = i;
@@ -124,7 +133,24 @@ TEST(Restart, LatestTimeContinuesTheSameRun)
         const std::size_t j = index[static_cast<std::size_t>(a.particles.id[i])];
         worst = std::max(worst, (a.particles.position[i] - b.particles.position[j]).norm());
     }
-    EXPECT_LT(worst, 1e-9);
+    return worst;
+}
+} // namespace
+
+TEST(Restart, LatestTimeContinuesTheSameRun)
+{
+    EXPECT_LT(restartMismatch("Restart", "0.2"), 1e-9);
+}
+
+// The time step's state carried in the written field data (deltaT, the
+// acceleration and, with the limit on, the density rate) makes a restart
+// take the steps the uninterrupted run took.  maxDensityChange 0.005
+// limits 50 of the 227 steps of this window.  (0.002 shrinks the steps so
+// far that the run goes unstable and the energy guard stops it: the
+// density-invariant source's 1/dt^2, docs/stability.md.)
+TEST(Restart, ContinuesTheSameRunWithTheDensityChangeLimit)
+{
+    EXPECT_LT(restartMismatch("RestartDensityLimit", "0.2; maxDensityChange 0.005"), 1e-9);
 }
 
 // A pressure solve that cannot converge (maxIter 1) stops the run with exit

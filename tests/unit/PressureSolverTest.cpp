@@ -206,8 +206,8 @@ TEST(PressureSolvers, ExactGuessNeedsNoIteration)
     EXPECT_EQ(x.norm(), 0.0);
 }
 
-// MIC(0) keeps the row sums of the Poisson matrix, which removes the
-// smooth error modes IC(0) leaves: fewer iterations to the same tolerance
+// MIC(0) moves IC(0)'s dropped fill onto the diagonal (row sums kept in
+// part), which damps the smooth error modes IC(0) leaves: fewer iterations
 // (measured: 32 against 35 on the 40 x 40 five-point Poisson matrix, 44.6
 // against 50.7 a step in the dam-break tutorial on two threads).
 TEST(PressureSolvers, ModifiedIncompleteCholeskyNeedsFewerIterations)

@@ -47,7 +47,9 @@ const char* const goodBody = "application     isphFoam;\n"          // 8
                              "timePrecision   7;\n"                 // 19
                              "adjustTimeStep  yes;\n"               // 20
                              "maxCo           0.25;\n"              // 21
-                             "maxDeltaT       1e-3;\n";             // 22
+                             "maxDeltaT       1e-3;\n"              // 22
+                             "maxEnergyGrowth 0.2;\n"               // 23
+                             "maxDensityChange 0.03;\n";            // 24
 
 std::string errorOf(const TempCase& c)
 {
@@ -104,8 +106,10 @@ TEST(RunControl, ReadsGoodControlDict)
     EXPECT_TRUE(rc.adjustTimeStep);
     EXPECT_EQ(rc.maxCo, 0.25);
     EXPECT_EQ(rc.maxDeltaT, 1e-3);
+    EXPECT_EQ(rc.maxEnergyGrowth, 0.2);
+    EXPECT_EQ(rc.maxDensityChange, 0.03);
     EXPECT_NE(rc.file.find("controlDict"), std::string::npos);
-    EXPECT_TRUE(warnings.str().empty()) << warnings.str();
+    EXPECT_TRUE(warnings.str().empty()) << warnings.str(); // every keyword read is known
 }
 
 TEST(RunControl, Defaults)
@@ -293,9 +297,12 @@ TEST(RunControlWriteSchedule, AdjustableRunTimeLandsOnWriteTimes)
 // shows up as a pressure spike in the written fields.
 TEST(RunControlWriteSchedule, ShrinkingStepLandsWithoutAShortStep)
 {
-    WriteSchedule s(control(WriteControl::adjustableRunTime, 0.0223, 1, 7e-4), 0);
+    RunControl rc = control(WriteControl::adjustableRunTime, 0.0223, 1, 7e-4);
+    rc.adjustTimeStep = true;
+    WriteSchedule s(rc, 0);
     double t = 0;
     double previous = 7e-4;
+    int aboveWanted = 0;
     label writes = 0;
     for (label step = 1; step < 100000; ++step)
     {
@@ -303,6 +310,13 @@ TEST(RunControlWriteSchedule, ShrinkingStepLandsWithoutAShortStep)
         const double dt = s.adjustDeltaT(t, wanted);
         EXPECT_LE(dt, wanted * (1 + WriteSchedule::landingAllowance) * (1 + 1e-12));
         EXPECT_GT(dt, 0.9 * previous) << "step " << step << " at t = " << t;
+        // Above the wanted step only within the last steps before a write.
+        if (dt > wanted * (1 + 1e-12))
+        {
+            ++aboveWanted;
+            EXPECT_LE(s.nextWriteTime(t) - t, (WriteSchedule::landingSteps + 0.5) * dt)
+                << "step " << step << " at t = " << t;
+        }
         previous = dt;
         t += dt;
         const bool write = s.isWriteStep(t, dt, step);
@@ -311,7 +325,24 @@ TEST(RunControlWriteSchedule, ShrinkingStepLandsWithoutAShortStep)
             break;
     }
     EXPECT_NEAR(t, 1, 1e-12);
-    EXPECT_EQ(writes, 45); // the 44 multiples of 0.0223 below 1, and endTime
+    EXPECT_EQ(writes, 45);     // the 44 multiples of 0.0223 below 1, and endTime
+    EXPECT_GT(aboveWanted, 0); // the allowance is what removes the short steps
+}
+
+// A fixed step (adjustTimeStep no) that divides the write interval is used
+// as given: 20 steps of 5e-3 to 0.1, not a plan below it.
+TEST(RunControlWriteSchedule, FixedStepIsKeptUnderAdjustableRunTime)
+{
+    WriteSchedule s(control(WriteControl::adjustableRunTime, 0.1, 0.2, 5e-3), 0);
+    double t = 0;
+    for (label step = 1; step <= 40; ++step)
+    {
+        const double dt = s.adjustDeltaT(t, 5e-3);
+        EXPECT_NEAR(dt, 5e-3, 1e-15) << "step " << step;
+        t += dt;
+        s.isWriteStep(t, dt, step);
+    }
+    EXPECT_NEAR(t, 0.2, 1e-12);
 }
 
 TEST(RunControlWriteSchedule, RestartCountsFromRunStart)

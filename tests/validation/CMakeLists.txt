@@ -113,6 +113,16 @@ endfunction()
 #  runup ref:tol: the maximum R/d within 0.1 of the laboratory's 0.46 (the
 #    highest wet point of Synolakis' profiles, x/d = 8.43 at T = 40; the
 #    profiles end there, so the true maximum may be higher).
+#  frontPressure T:lo:hi: Shao & Gotoh, at t sqrt(g/d) = 20 the pressure in
+#    the still water just in front of the breaking front reaches about twice
+#    the hydrostatic value: sum p / sum p_hydrostatic over the bed layer
+#    (within 2 dx of the bed) in the 1 d in front of the front face (the
+#    profile's steepest descent), "about twice" as 2 +- 25%, [1.5, 2.5].
+#  dynamicDecay fraction: Shao & Gotoh, at 30-45 the dynamic pressure has
+#    mostly vanished: the median |p_dynamic| over each panel of Fig. 3 at 30
+#    and at 45 below half its value at 20.
+#  mass: no particle lost (through the beach or out of the domain), the
+#    fluid count at every snapshot that of t = 0 (the mass is uniform).
 isph_solitary_wave_tests(full validation
   crest:15:0.04:1.0
   crest:20:0.04:1.0
@@ -122,7 +132,10 @@ isph_solitary_wave_tests(full validation
   rms:25:0.04
   rms:30:0.04
   report
-  runup:0.46:0.1)
+  runup:0.46:0.1
+  frontPressure:20:1.5:2.5
+  dynamicDecay:0.5
+  mass)
 
 # Coarse variant, dx = d/8: the wave is 2.2 spacings high and loses a third
 # of its height over 20 d of travel at that resolution (crest 0.22-0.24 d at
@@ -133,4 +146,5 @@ isph_solitary_wave_tests(fast solver
   crest:20:0.2:2.0
   rms:15:0.15
   rms:20:0.15
-  report)
+  report
+  mass)

@@ -15,6 +15,14 @@
 #   solitaryWaveRunup.sh rms CASE_DIR T BOUND    RMS |dE| of the profile at T below BOUND
 #   solitaryWaveRunup.sh report CASE_DIR         RMS and max |dE| at every laboratory time
 #   solitaryWaveRunup.sh runup CASE_DIR REF TOL  maximum R/d within TOL of REF
+#   solitaryWaveRunup.sh frontPressure CASE_DIR T LO HI
+#       the pressure on the bed just in front of the breaking front at
+#       t sqrt(g/d) = T over its hydrostatic value, in [LO, HI] (measure below)
+#   solitaryWaveRunup.sh dynamicDecay CASE_DIR FRACTION
+#       median |p_dynamic| at t sqrt(g/d) = 30 and 45 below FRACTION of its
+#       value at 20, each over its panel of Fig. 3
+#   solitaryWaveRunup.sh mass CASE_DIR
+#       no particle removed, the fluid count at every snapshot that of t = 0
 # Each check prints the measured numbers and exits 1 when they miss.
 set -u
 mode=$1
@@ -110,6 +118,61 @@ runup)
     echo "maximum run-up R/d = $R at t sqrt(g/d) = $T, x/d = $X; laboratory $ref, bound |dR/d| < $tol"
     awk -v r="$R" -v f="$ref" -v t="$tol" 'BEGIN { d = r - f; if (d < 0) d = -d; exit !(d < t) }' ||
         fail "R/d = $R, not within $tol of $ref"
+    ;;
+frontPressure)
+    # The front: the steepest descent of the simulated profile shoreward of
+    # its crest.  The bed layer in front of it: fluid particles within 0.1 d
+    # (2 dx) of the bed line (y = max(-d, x / 19.85)) with x in (x_f, x_f + d]
+    # and p_hydrostatic >= 0.03 rho g d (not the film at the shoreline).
+    # Measure: sum p / sum p_hydrostatic over that layer.
+    case_dir=$1 T=$2 lo=$3 hi=$4
+    name=$(timeName "$T")
+    sim="$case_dir/postProcessing/sampleSurface/$name/surface.dat"
+    csv="$case_dir/postProcessing/particlesToCsv/$name.csv"
+    [ -s "$sim" ] || fail "no $sim"
+    [ -s "$csv" ] || fail "no $csv"
+    xf=$(awk '!/^#/ && $5 == 1 && $4 + 0 == $4 { X[n] = $3; E[n] = $4; n++ }
+        END { c = 0; for (i = 0; i < n; i++) if (E[i] > E[c]) c = i
+              m = 0; f = X[c]; for (i = c; i < n - 1; i++) { s = (E[i + 1] - E[i]) / (X[i + 1] - X[i])
+              if (s < m) { m = s; f = 0.5 * (X[i] + X[i + 1]) } } print f }' "$sim")
+    read -r n ratio < <(awk -F, -v xf="$xf" 'NR > 1 && $2 == 0 {
+        X = $3 / 0.21; Y = $4 / 0.21; bed = X / 19.85; if (bed < -1) bed = -1
+        if (X > xf && X <= xf + 1 && Y - bed < 0.1 && $13 >= 0.03) { s += $7; h += $12; n++ } }
+        END { printf "%d %.4f\n", n, (h > 0 ? s / h : 0) }' "$csv")
+    echo "t sqrt(g/d) = $T: front at x/d = $xf; bed layer x/d in ($xf, $xf + 1]: $n particles, p / p_hydrostatic = $ratio (bounds $lo .. $hi)"
+    [ "$n" -ge 5 ] || fail "only $n particles in the bed layer in front of the front"
+    awk -v r="$ratio" -v lo="$lo" -v hi="$hi" 'BEGIN { exit !(r >= lo && r <= hi) }' ||
+        fail "p / p_hydrostatic in front of the breaking front = $ratio, not in [$lo, $hi]"
+    ;;
+dynamicDecay)
+    # Median |p_dynamic|/(rho g d) over the interior fluid of each panel of
+    # Fig. 3 (x/d in [-11, 1] at 20, [-5, 7] at 30, [-1, 11] at 45).
+    case_dir=$1 fraction=$2
+    median() {
+        awk -F, -v a="$2" -v b="$3" 'NR > 1 && $2 == 0 && $9 == 0 && $3 / 0.21 >= a && $3 / 0.21 <= b {
+            v = $11; if (v < 0) v = -v; print v }' "$1" | sort -g |
+            awk '{ v[NR] = $1 } END { if (NR == 0) print "nan"; else print v[int((NR + 1) / 2)] }'
+    }
+    csvDir="$case_dir/postProcessing/particlesToCsv"
+    m20=$(median "$csvDir/$(timeName 20).csv" -11 1)
+    m30=$(median "$csvDir/$(timeName 30).csv" -5 7)
+    m45=$(median "$csvDir/$(timeName 45).csv" -1 11)
+    echo "median |p_dynamic|/(rho g d) in Fig. 3's panels: $m20 at t sqrt(g/d) = 20, $m30 at 30, $m45 at 45 (bound: below $fraction of the value at 20)"
+    awk -v a="$m20" -v b="$m30" -v c="$m45" -v f="$fraction" 'BEGIN { exit !(b < f * a && c < f * a) }' ||
+        fail "the dynamic pressure has not mostly vanished by 30-45 ($m30, $m45 against $m20 at 20)"
+    ;;
+mass)
+    case_dir=$1
+    removed=$(sed -n 's/.*particles removed = \([0-9]*\).*/\1/p' "$case_dir/log.isphFoam" | tail -1)
+    n0=$(awk '$1 == "fluid" { print $2; exit }' "$case_dir/log.particleSetup")
+    [ -n "$removed" ] && [ -n "$n0" ] || fail "no particle counts in log.isphFoam / log.particleSetup"
+    echo "fluid particles at t = 0: $n0; removed during the run: $removed"
+    [ "$removed" -eq 0 ] || fail "$removed particles left the domain"
+    for f in "$case_dir"/postProcessing/particlesToCsv/*.csv; do
+        n=$(awk -F, 'NR > 1 && $2 == 0' "$f" | wc -l)
+        echo "  $(basename "$f" .csv): $n fluid particles"
+        [ "$n" -eq "$n0" ] || fail "$n fluid particles at $(basename "$f" .csv), $n0 at t = 0"
+    done
     ;;
 *)
     fail "unknown mode $mode"

@@ -195,7 +195,8 @@ RunResult run(const Setup& s, int warmup, int steps, double endTime)
     f.particles = s.particles;
     f.neighbourSkin =
         model.spacing * (s.control.adjustTimeStep ? std::max(0.4, 2.5 * s.control.maxCo) : 0.5);
-    const DensityThresholdDetector detector(model.freeSurfaceRatio, model.rho0);
+    const auto detectorPtr = makeFreeSurfaceDetector(model); // as isphFoam: the case's choice
+    const FreeSurfaceDetector& detector = *detectorPtr;
     const auto solver = PressureSolver::New(s.settings.pressureSolver);
     TimeStepSettings ts;
     ts.adjustable = s.control.adjustTimeStep;

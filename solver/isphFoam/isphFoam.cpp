@@ -75,13 +75,20 @@ int main(int argc, char* argv[])
             const auto detector = makeFreeSurfaceDetector(model);
             const auto pressureSolver = PressureSolver::New(settings.pressureSolver);
 
+            // A value a written state carries for a restart (the step's state,
+            // the energy guard's reference), or its fresh value.
+            const auto carried = [&](const char* key, scalar fresh)
+            {
+                const auto it = startState.fieldScalars.find(key);
+                return it != startState.fieldScalars.end() ? it->second : fresh;
+            };
+
             TimeStepSettings stepSettings;
             stepSettings.adjustable = control.adjustTimeStep;
             stepSettings.maxDensityChange = control.maxDensityChange;
             // A restart continues the step sequence it left (the last deltaT is in the file).
-            stepSettings.deltaT = control.adjustTimeStep && startState.fieldScalars.count("deltaT")
-                                      ? startState.fieldScalars.at("deltaT")
-                                      : control.deltaT;
+            stepSettings.deltaT =
+                control.adjustTimeStep ? carried("deltaT", control.deltaT) : control.deltaT;
             stepSettings.maxCo = control.maxCo;
             stepSettings.maxDeltaT = control.maxDeltaT;
             TimeStepControl timeStep(stepSettings, model.spacing, model.kernel.h());
@@ -93,24 +100,14 @@ int main(int argc, char* argv[])
 
             StepReport last;
             last.maxSpeed = maxFluidSpeed(fields.particles);
-            last.maxAcceleration = startState.fieldScalars.count("maxAcceleration")
-                                       ? startState.fieldScalars.at("maxAcceleration")
-                                       : model.g.norm();
-
-            // The density-change limit's rate, carried through a restart.
-            last.maxDensityRate = startState.fieldScalars.count("maxDensityRate")
-                                      ? startState.fieldScalars.at("maxDensityRate")
-                                      : 0;
+            last.maxAcceleration = carried("maxAcceleration", model.g.norm());
+            last.maxDensityRate = carried("maxDensityRate", 0);
             if (control.maxDensityChange > 0 && !control.adjustTimeStep)
                 std::cerr << "--> FOAM Warning: " << control.file
                           << ": maxDensityChange is a limit of the adjustable time step; with "
                              "adjustTimeStep no it is not applied\n";
 
-            // The energy guard's reference: the run's first start, carried
-            // through restarts in the written states' field data.
-            const auto carried = [&](const char* key, scalar value) {
-                return startState.fieldScalars.count(key) ? startState.fieldScalars.at(key) : value;
-            };
+            // The energy guard's reference: the run's first start.
             const scalar datum =
                 carried("energyDatum", lowestFluidHeight(fields.particles, model.g));
             const MechanicalEnergy here =
@@ -119,6 +116,13 @@ int main(int argc, char* argv[])
             const scalar energyScale =
                 carried("energyScale", here.potential > 0 ? here.potential : here.total());
             const char* scaleName = here.potential > 0 ? "potential" : "mechanical";
+            const auto withEnergyReference = [&](ParticleFile file)
+            {
+                file.fieldScalars["energyDatum"] = datum;
+                file.fieldScalars["startEnergy"] = startEnergy;
+                file.fieldScalars["energyScale"] = energyScale;
+                return file;
+            };
 
             ParticleSet lastGood;
             double lastGoodTime = t;
@@ -130,11 +134,8 @@ int main(int argc, char* argv[])
             {
                 if (lastGoodTime > output.lastWriteTime())
                 {
-                    ParticleFile good{lastGood, lastGoodTime, {}, {}};
-                    good.fieldScalars["energyDatum"] = datum;
-                    good.fieldScalars["startEnergy"] = startEnergy;
-                    good.fieldScalars["energyScale"] = energyScale;
-                    const std::string name = output.write(good);
+                    const std::string name =
+                        output.write(withEnergyReference({lastGood, lastGoodTime, {}, {}}));
                     std::cout << "Wrote the last good state to " << name << "\n";
                 }
                 else
@@ -218,13 +219,10 @@ int main(int argc, char* argv[])
                 const bool write = schedule.isWriteStep(t, dt, step);
                 if (write)
                 {
-                    ParticleFile state{fields.particles, t, {}, {}};
+                    ParticleFile state = withEnergyReference({fields.particles, t, {}, {}});
                     state.fieldScalars["deltaT"] = dt;
                     state.fieldScalars["maxAcceleration"] = report.maxAcceleration;
                     state.fieldScalars["maxDensityRate"] = report.maxDensityRate;
-                    state.fieldScalars["energyDatum"] = datum;
-                    state.fieldScalars["startEnergy"] = startEnergy;
-                    state.fieldScalars["energyScale"] = energyScale;
                     log.written(output.write(state), t);
                 }
                 running = !schedule.stopAfter(t, write);

@@ -55,9 +55,11 @@ private:
 // full support.  Optionally only a small deficit counts as a gap: below
 // gapDensityRatio rho0 a particle stays on the surface.  Off (0) by default:
 // in the dam break the particles kept interior below 0.9 rho0 matter (with
-// a floor of 0.9 or 0.97 the bed probe's step-to-step RMS went back from
-// 0.07 to 0.39 rho g a); a disordered start (every particle moved by 10-20%
-// dx, deficits up to 16%) needs them as pressure relief (docs/stability.md).
+// a floor of 0.9 or 0.97 the RMS jump of the written bed-probe pressure went
+// back from 0.07 to 0.39 rho g a); a disordered start (every particle moved
+// by 10-20% dx, deficits up to 16%) needs them as pressure relief (its
+// energy rose by 0.125 of its potential energy without the floor,
+// docs/stability.md).
 class DensityAndDivergenceDetector final : public FreeSurfaceDetector
 {
 public:

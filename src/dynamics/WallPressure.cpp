@@ -68,9 +68,11 @@ void WallPressure::extrapolateToDummies(ParticleSet& p, const SphModel& model) c
             indexOfId_[static_cast<std::size_t>(w)] < 0)
         {
             p.pressure[d] = 0;
+            p.freeSurface[d] = 1;
             continue;
         }
         const auto wi = static_cast<std::size_t>(indexOfId_[static_cast<std::size_t>(w)]);
+        p.freeSurface[d] = p.freeSurface[wi];
         const scalar hydrostatic = model.rho0 * model.g.dot(p.position[d] - p.position[wi]);
         p.pressure[d] = std::max<scalar>(0, p.pressure[wi] + hydrostatic);
     }

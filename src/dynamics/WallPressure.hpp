@@ -5,7 +5,10 @@
 //   P_dummy = P_wall + rho0 g.(r_dummy - r_wall),
 // so that a fluid at rest sees no spurious pressure jump across the wall
 // (the wall's Neumann condition dP/dn = rho0 g.n).  Negative results are
-// clipped to zero, as a dry wall has P_wall = 0.
+// clipped to zero, as a dry wall has P_wall = 0.  A dummy particle also takes
+// its wall particle's freeSurface flag (the wall is dry there), so that the
+// surface gradient can leave both out (SurfacePressureGradient.hpp); the
+// surface detector clears it again at the next step.
 #include <cstdint>
 #include <vector>
 

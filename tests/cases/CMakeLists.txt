@@ -11,7 +11,8 @@ set_target_properties(caseTests PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_CUR
 add_dependencies(caseTests isphFoam particleSetup)
 gtest_discover_tests(caseTests TEST_FILTER "-*Target.*"
                      PROPERTIES LABELS solver ENVIRONMENT OMP_NUM_THREADS=1 DISCOVERY_TIMEOUT 60)
-# Targets the method does not meet yet (see each test's comment): validation only.
+# Targets the method does not meet yet (see each test's comment): validation only
+# (none at present; a test suite named *Target goes there).
 gtest_discover_tests(caseTests TEST_FILTER "*Target.*" TEST_PREFIX "validation."
                      PROPERTIES LABELS validation ENVIRONMENT OMP_NUM_THREADS=1
                      DISCOVERY_TIMEOUT 60)

@@ -8,14 +8,11 @@
 //  - the RMS speed over the fluid at every written time: a slowly growing
 //    mode shows there long before it shows in the maximum.
 // The tutorial writes every 0.01 s, so the first steps' transient is seen.
-// Two sets of bounds on the same run:
-//  - the issue's targets (#3): max |u| < 1% of sqrt(g H), bed within 2%
-//    (measured 0.52% and 0.9% with the tutorial's schemes; see its README);
-//    label "validation";
-//  - a regression guard in the default suite: max |u| < 3% of sqrt(g H),
-//    bed within 5%, RMS below 0.5% of sqrt(g H) at every written time
-//    (measured 0.15% at most; the cubic-spline tank of before reached 0.96%
-//    at 1 s, its interior drifting into streaks).
+// Bounds: the issue's targets (#3), max |u| < 1% of sqrt(g H) and the bed
+// within 2% of rho g H (measured 0.52% and 0.9% with the tutorial's
+// schemes; see its README), and the RMS below 0.5% of sqrt(g H) at every
+// written time (measured 0.15% at most; the cubic-spline tank of before
+// reached 0.96% at 1 s, its interior drifting into streaks, and 3.5% max).
 #include "CaseRunner.hpp"
 
 #include "case/TimeDirectories.hpp"
@@ -91,12 +88,7 @@ void checkHydrostaticTank(const std::string& name, double speedBound, double bed
 }
 } // namespace
 
-TEST(HydrostaticTank, StaysStillWithinTheRegressionGuard)
+TEST(HydrostaticTank, StaysStillWithinTheIssueTargets)
 {
-    checkHydrostaticTank("HydrostaticTankGuard", 0.03, 0.05, 0.005);
-}
-
-TEST(HydrostaticTankTarget, StaysStillWithinTheIssueTargets)
-{
-    checkHydrostaticTank("HydrostaticTankTarget", 0.01, 0.02, 0.005);
+    checkHydrostaticTank("HydrostaticTank", 0.01, 0.02, 0.005);
 }

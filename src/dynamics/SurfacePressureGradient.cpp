@@ -30,7 +30,7 @@ void correctSurfacePressureGradient(const ParticleSet& p, const NeighbourList& n
         for (const std::int32_t* it = nl.begin(a); it != nl.end(a); ++it)
         {
             const auto b = static_cast<std::size_t>(*it);
-            if (p.freeSurface[b] && !isFluid(p.type[b]))
+            if (!isFluid(p.type[b]) && p.freeSurface[b] && p.pressure[b] <= 0)
                 continue; // a dry wall: no sample of the water's pressure
             const Vector rab = p.position[a] - p.position[b];
             const scalar r2 = rab.squaredNorm();

@@ -14,13 +14,17 @@
 // blow-up of the still tank.  Interior particles keep the symmetric form,
 // whose P_a + P_b repulsion keeps the particle lattice regular.
 //
-// Dry wall particles (above the water line: flagged freeSurface) and the
-// dummy particles behind them (flagged with their wall particle by
-// WallPressure::extrapolateToDummies) are left out of the sum: their P, 0 or
-// clipped at 0, is no sample of the water's pressure, and a plane fitted
-// through it is too flat.  With them in, the top particle at each side wall
-// of the still tank slid down and away from the wall at 4% of sqrt(gH) in
-// the first 0.1 s; without them it stays below 0.5%.
+// Dry wall particles (flagged freeSurface) and the dummy particles behind
+// them (flagged with their wall particle by WallPressure::extrapolateToDummies)
+// are left out of the sum where their pressure is zero: above the water line
+// that zero (no fluid neighbour, or the extrapolation clipped at 0) is no
+// sample of the water's pressure, and a plane fitted through it is too flat.
+// With them in, the top particle at each side wall of the still tank slid
+// down and away from the wall at 4% of sqrt(gH) in the first 0.1 s; without
+// them it stays below 0.5%.  A dry wall being wetted (an impact) has a
+// positive extrapolated pressure and stays in: leaving out every dry wall
+// particle let the free drop of the stress suite compress by 17% instead of
+// 14% (docs/stability.md).
 #include "core/Types.hpp"
 
 #include <vector>

@@ -60,4 +60,35 @@ ErrorStatistics errorStatistics(const std::vector<ComparedPoint>& points, int se
     return s;
 }
 
+scalar bestDelay(const std::vector<scalar>& x, const std::vector<scalar>& y,
+                 const std::vector<ReferencePoint>& reference, scalar xMax, scalar maxShift,
+                 scalar step, ErrorStatistics& statistics)
+{
+    if (!(step > 0) || !(maxShift >= 0))
+        throw FatalError("bestDelay: expected a positive step and a non-negative maximum shift");
+    scalar best = 0;
+    bool found = false;
+    const auto steps = static_cast<long>(std::floor(maxShift / step + 1e-9));
+    for (long k = 0; k <= steps; ++k)
+    {
+        const scalar shift = scalar(k) * step;
+        std::vector<ReferencePoint> delayed;
+        for (const ReferencePoint& r : reference)
+        {
+            if (r.x <= xMax)
+                delayed.push_back({r.series, r.x - shift, r.y});
+        }
+        const ErrorStatistics e = errorStatistics(compareWithReference(x, y, delayed));
+        if (e.count > 0 && (!found || e.mean < statistics.mean))
+        {
+            statistics = e;
+            best = shift;
+            found = true;
+        }
+    }
+    if (!found)
+        statistics = ErrorStatistics{};
+    return best;
+}
+
 } // namespace isph

@@ -50,4 +50,15 @@ struct ErrorStatistics
 ErrorStatistics errorStatistics(const std::vector<ComparedPoint>& points, int series = 0,
                                 scalar xMax = std::numeric_limits<scalar>::infinity());
 
+// The delay s in [0, maxShift] (steps of `step`) that minimises the mean
+// |y(x - s) - y_ref(x)| over the reference points with x <= xMax: how much
+// later than the computation the measurement happened, for an experiment
+// whose start is not an instantaneous release (Martin & Moyce's column).
+// Only as a report beside the unshifted comparison.  Points whose shifted
+// abscissa falls outside the computed range are left out; `statistics` gets
+// the errors at the best shift.
+scalar bestDelay(const std::vector<scalar>& x, const std::vector<scalar>& y,
+                 const std::vector<ReferencePoint>& reference, scalar xMax, scalar maxShift,
+                 scalar step, ErrorStatistics& statistics);
+
 } // namespace isph

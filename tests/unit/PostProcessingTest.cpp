@@ -303,6 +303,31 @@ TEST(SeriesComparison, InterpolatesInTimeWithoutExtrapolating)
     EXPECT_NEAR(early.max, 0.1, 1e-12);
 }
 
+TEST(SeriesComparison, FindsTheDelayOfAShiftedReference)
+{
+    // Computed Z = 1 + T^2 on [0, 3]; the "measurement" is the same curve
+    // 0.25 later: Z_ref(T) = 1 + (T - 0.25)^2.
+    std::vector<double> T, Z;
+    for (int k = 0; k <= 300; ++k)
+    {
+        T.push_back(0.01 * k);
+        Z.push_back(1 + T.back() * T.back());
+    }
+    std::vector<ReferencePoint> ref;
+    for (const double t : {0.8, 1.2, 1.6, 2.3, 2.9})
+        ref.push_back({1, t, 1 + (t - 0.25) * (t - 0.25)});
+    ErrorStatistics e;
+    const double delay = bestDelay(T, Z, ref, 3.0, 1.0, 0.01, e);
+    EXPECT_NEAR(delay, 0.25, 1e-9);
+    EXPECT_EQ(e.count, 5u);
+    EXPECT_LT(e.max, 1e-3); // linear interpolation of T^2 on a 0.01 grid
+    // Unshifted, the same points are off by about 2 x 0.25 T.
+    EXPECT_GT(errorStatistics(compareWithReference(T, Z, ref)).mean, 0.5);
+    // Bounded search: the best delay within [0, 0.1] is its end.
+    EXPECT_NEAR(bestDelay(T, Z, ref, 3.0, 0.1, 0.01, e), 0.1, 1e-9);
+    EXPECT_THROW(bestDelay(T, Z, ref, 3.0, 1.0, 0.0, e), FatalError);
+}
+
 TEST(Normalisation, PaperAndMartinMoyceTimes)
 {
     DamBreakScales s; // a = 1, H = 2, g = 9.81

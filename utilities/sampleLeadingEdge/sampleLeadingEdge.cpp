@@ -218,6 +218,25 @@ int main(int argc, char* argv[])
                 name << "T<=" << upTo;
                 report(name.str(), upTo);
             }
+            // Beside the unshifted comparison, for the reader: the delay of
+            // the measurement that fits best (Martin & Moyce's column was
+            // not released instantaneously) and the errors with it.
+            {
+                const double Tmax = limited ? upTo : std::numeric_limits<double>::infinity();
+                ErrorStatistics shifted;
+                const double delay = bestDelay(TmmSim, Zsim, reference, Tmax, 1.0, 0.005, shifted);
+                std::ostringstream range;
+                range << (limited ? "T<=" : "all");
+                if (limited)
+                    range << upTo;
+                err << "# with the best delay of the measurement, " << delay << " in T (T_exp - "
+                    << delay << " compared; for information, not the comparison above)\n"
+                    << "delayed" << range.str() << " all " << shifted.count << ' ' << shifted.mean
+                    << ' ' << shifted.max << '\n';
+                std::cout << "\nFor information only: delaying the measurement by dT = " << delay
+                          << " (the best fit in [0, 1]) gives, " << range.str() << ":\n";
+                printStatistics(std::cout, "all, delayed", shifted);
+            }
             writeFileAtomically(outDir / "leadingEdgeErrors.dat", err.str());
             std::cout << "\nWrote " << (outDir / "leadingEdgeComparison.dat").string() << " and "
                       << (outDir / "leadingEdgeErrors.dat").string() << "\n\nEnd\n";

@@ -66,3 +66,61 @@ TEST(SurfacePressureGradient, HydrostaticGradientOnTheTopRow)
     }
     EXPECT_GT(checked, 10);
 }
+
+// The contact line: a wall column at the left of the water rises above the
+// water line.  Wet wall particles carry the hydrostatic pressure; dry ones
+// above the water carry 0 and are flagged free surface.  The top fluid
+// particle next to the wall must still get grad(P)/rho = (0, -g): the dry
+// zeros are no samples of the water's pressure.  A dry wall particle with a
+// positive (extrapolated) pressure, a wall being wetted, is kept.
+TEST(SurfacePressureGradient, DryWallAboveTheWaterIsNoPressureSample)
+{
+    const scalar dx = 0.02;
+    SphModel model = isph::test::latticeModel(dx);
+    ParticleSet p;
+    p.spacing = dx;
+    const int nx = 10, ny = 10, wallTop = 16;
+    label id = 0;
+    for (int i = -3; i < nx; ++i)
+        for (int j = 0; j < (i < 0 ? wallTop : ny); ++j)
+        {
+            Vector r = Vector::Zero();
+            r[0] = (i + 0.5) * dx;
+            r[1] = (j + 0.5) * dx;
+            p.add(r, i < 0 ? ParticleType::wall : ParticleType::fluid, id++, Vector::Zero(), 0,
+                  model.rho0);
+        }
+    NeighbourList nl;
+    nl.build(p, model.kernel.radius());
+    computeSummationDensity(p, nl, model);
+    const scalar top = (ny - 0.5) * dx;
+    const scalar g = 9.81;
+    for (std::size_t a = 0; a < p.size(); ++a)
+    {
+        const scalar depth = top - p.position[a][1];
+        p.pressure[a] = std::max<scalar>(0, model.rho0 * g * depth);
+        p.freeSurface[a] = depth < 0.5 * dx ? 1 : 0; // the top row and the dry wall
+    }
+    std::vector<Vector> grad(p.size(), Vector::Zero());
+    correctSurfacePressureGradient(p, nl, model, grad);
+
+    std::size_t corner = p.size();
+    for (std::size_t a = 0; a < p.size(); ++a)
+    {
+        if (isFluid(p.type[a]) && p.freeSurface[a] && p.position[a][0] < dx)
+            corner = a;
+    }
+    ASSERT_LT(corner, p.size());
+    EXPECT_NEAR(grad[corner][0], 0.0, 1e-6 * g);
+    EXPECT_NEAR(grad[corner][1], -g, 1e-6 * g);
+
+    // A dry wall particle with a positive pressure is a sample: it moves the fit.
+    for (std::size_t a = 0; a < p.size(); ++a)
+    {
+        if (!isFluid(p.type[a]) && p.freeSurface[a] && p.position[a][1] < top + 1.5 * dx)
+            p.pressure[a] = model.rho0 * g * dx;
+    }
+    std::vector<Vector> wetted(p.size(), Vector::Zero());
+    correctSurfacePressureGradient(p, nl, model, wetted);
+    EXPECT_GT((wetted[corner] - grad[corner]).norm(), 0.01 * g);
+}

@@ -87,12 +87,12 @@ SolverSettings readSolverSettings(const std::filesystem::path& caseDir, scalar s
     s.model.g = toVector(gDict.get<Eigen::Vector3d>("value"));
 
     const Dictionary schemes = Dictionary::readFile(caseDir / "system/sphSchemes");
-    schemes.warnUnknownKeywords({"kernel", "smoothingLengthRatio", "freeSurfaceDensityRatio",
-                                 "pressureSource", "densitySourceWeight", "shifting",
-                                 "wallCollision", "dryWallPressure", "surfacePressureGradient",
-                                 "surfaceDensitySource", "freeSurfaceDetection",
-                                 "freeSurfacePositionDivergence", "freeSurfaceGapDensityRatio"},
-                                warnings);
+    schemes.warnUnknownKeywords(
+        {"kernel", "smoothingLengthRatio", "freeSurfaceDensityRatio", "pressureSource",
+         "densitySourceWeight", "shifting", "wallCollision", "dryWallPressure",
+         "surfacePressureGradient", "surfaceDensitySource", "freeSurfaceDetection",
+         "freeSurfacePositionDivergence", "freeSurfaceGapDensityRatio", "wallVelocity"},
+        warnings);
     s.pressureSource = schemes.getWordOrDefault(
         "pressureSource", {"densityInvariant", "mixed", "velocityDivergence"}, "densityInvariant");
     s.model.divergenceSource = s.pressureSource != "densityInvariant";
@@ -105,6 +105,8 @@ SolverSettings readSolverSettings(const std::filesystem::path& caseDir, scalar s
     s.model.dryWallExtrapolation =
         schemes.getWordOrDefault("dryWallPressure", {"extrapolated", "zero"}, "extrapolated") ==
         "extrapolated";
+    s.model.noSlipWalls =
+        schemes.getWordOrDefault("wallVelocity", {"noSlip", "slip"}, "noSlip") == "noSlip";
     s.model.correctedSurfaceGradient =
         schemes.getWordOrDefault("surfacePressureGradient", {"symmetric", "corrected"},
                                  "symmetric") == "corrected";

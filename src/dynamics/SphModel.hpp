@@ -35,6 +35,10 @@ struct SphModel
     // their fluid neighbours instead of P = 0 (see WallPressure).
     bool dryWallExtrapolation = true;
 
+    // The walls in the viscous term: no-slip (wall and dummy particles carry
+    // u = 0) or slip (they take no part in it: no shear stress at the wall).
+    bool noSlipWalls = true;
+
     // Free-surface particles take the kernel-gradient-corrected difference
     // form of grad P instead of the symmetric one (see SurfacePressureGradient).
     bool correctedSurfaceGradient = false;

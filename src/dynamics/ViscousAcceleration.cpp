@@ -15,6 +15,7 @@ void addViscousAcceleration(const ParticleSet& p, const NeighbourList& nl, const
     const scalar eta2 = model.eta2();
     // mu_a + mu_b = nu (rho_a + rho_b): the factor reduces to 4 m nu / (rho_a + rho_b).
     const scalar c = 4 * model.mass * nu;
+    const bool noSlip = model.noSlipWalls;
 #pragma omp parallel for schedule(static)
     for (std::size_t a = 0; a < n; ++a)
     {
@@ -24,6 +25,8 @@ void addViscousAcceleration(const ParticleSet& p, const NeighbourList& nl, const
         for (const std::int32_t* it = nl.begin(a); it != nl.end(a); ++it)
         {
             const std::size_t b = static_cast<std::size_t>(*it);
+            if (!noSlip && !isFluid(p.type[b]))
+                continue;
             const Vector rab = p.position[a] - p.position[b];
             const scalar r2 = rab.squaredNorm();
             if (r2 >= r2max)

@@ -15,7 +15,7 @@ void computeSummationDensity(ParticleSet& p, const NeighbourList& nl, const SphM
     const scalar r2max = model.kernel.radius() * model.kernel.radius();
     const scalar self = model.mass * model.kernel.W(0);
     const auto dummy = static_cast<std::uint8_t>(ParticleType::dummy);
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(dynamic, 128)
     for (std::size_t a = 0; a < n; ++a)
     {
         if (p.type[a] == dummy)

@@ -19,7 +19,7 @@ scalar shiftParticles(ParticleSet& p, const NeighbourList& nl, const SphModel& m
     const scalar cap = s.maxShift * model.spacing;
     shift.assign(n, Vector::Zero());
     scalar largest = 0;
-#pragma omp parallel for schedule(static) reduction(max : largest)
+#pragma omp parallel for schedule(dynamic, 128) reduction(max : largest)
     for (std::size_t a = 0; a < n; ++a)
     {
         if (!isFluid(p.type[a]))

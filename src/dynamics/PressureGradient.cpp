@@ -15,7 +15,7 @@ void computePressureGradient(const ParticleSet& p, const NeighbourList& nl, cons
     const std::size_t n = p.size();
     const scalar r2max = model.kernel.radius() * model.kernel.radius();
     grad.resize(n);
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(dynamic, 128)
     for (std::size_t a = 0; a < n; ++a)
     {
         Vector sum = Vector::Zero();

@@ -16,7 +16,7 @@ void addViscousAcceleration(const ParticleSet& p, const NeighbourList& nl, const
     // mu_a + mu_b = nu (rho_a + rho_b): the factor reduces to 4 m nu / (rho_a + rho_b).
     const scalar c = 4 * model.mass * nu;
     const bool noSlip = model.noSlipWalls;
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(dynamic, 128)
     for (std::size_t a = 0; a < n; ++a)
     {
         if (!isFluid(p.type[a]))

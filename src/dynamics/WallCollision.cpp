@@ -16,7 +16,7 @@ std::size_t separateFromWalls(ParticleSet& p, const NeighbourList& nl, const Sph
     const scalar dmin = model.wallCollision.minDistance * model.spacing;
     push.assign(n, Vector::Zero());
     std::size_t moved = 0;
-#pragma omp parallel for schedule(static) reduction(+ : moved)
+#pragma omp parallel for schedule(dynamic, 128) reduction(+ : moved)
     for (std::size_t a = 0; a < n; ++a)
     {
         if (!isFluid(p.type[a]))

@@ -141,7 +141,10 @@ double containerBytes(const SolverFields& f, const PressureSolverControls& c)
     bytes += rows * (4 * sizeof(scalar) + sizeof(int) + sizeof(scalar) + 2 * sizeof(int));
     if (c.preconditioner == "IC0" || c.preconditioner == "blockIC0")
         bytes += nnz * (sizeof(scalar) + sizeof(int)) + rows * sizeof(int);
-    bytes += static_cast<double>(p.size()) * sizeof(std::int64_t); // wall-pressure index
+    if (c.preconditioner == "AMG") // an estimate: the coarse levels hold about half of A's
+        bytes += 0.5 * nnz * (sizeof(scalar) + sizeof(int)) +       // entries again, and each
+                 rows * (sizeof(int) + 3 * sizeof(scalar)) * 4 / 3; // level its maps and vectors
+    bytes += static_cast<double>(p.size()) * sizeof(std::int64_t);  // wall-pressure index
     return bytes;
 }
 

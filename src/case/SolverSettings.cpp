@@ -2,6 +2,7 @@
 
 #include "core/FatalError.hpp"
 #include "dictionary/Dictionary.hpp"
+#include "pressure/Preconditioner.hpp"
 
 #include <algorithm>
 #include <ostream>
@@ -189,10 +190,9 @@ SolverSettings readSolverSettings(const std::filesystem::path& caseDir, scalar s
     const std::string defaultPreconditioner = c.solver == "PBiCGStab"  ? "DILU"
                                               : c.solver == "EigenPCG" ? "incompleteCholesky"
                                                                        : "DIC";
-    c.preconditioner = p.getWordOrDefault("preconditioner",
-                                          {"none", "diagonal", "DIC", "blockDIC", "IC0", "blockIC0",
-                                           "MIC0", "blockMIC0", "incompleteCholesky", "DILU"},
-                                          defaultPreconditioner);
+    std::vector<std::string> preconditioners = Preconditioner::names(); // PCG's
+    preconditioners.insert(preconditioners.end(), {"incompleteCholesky", "DILU"});
+    c.preconditioner = p.getWordOrDefault("preconditioner", preconditioners, defaultPreconditioner);
     c.tolerance = p.getOrDefault<double>("tolerance", 1e-8);
     c.relTol = p.getOrDefault<double>("relTol", 0.0);
     c.maxIter = p.getOrDefault<int>("maxIter", 1000);
@@ -200,7 +200,7 @@ SolverSettings readSolverSettings(const std::filesystem::path& caseDir, scalar s
         throw FatalError(p.name() + ": expected tolerance > 0, relTol >= 0 and maxIter >= 1");
     // Which preconditioners each Krylov solver takes (the direct ones take none).
     const std::vector<std::pair<std::string, std::vector<std::string>>> allowed{
-        {"PCG", {"none", "diagonal", "DIC", "blockDIC", "IC0", "blockIC0", "MIC0", "blockMIC0"}},
+        {"PCG", Preconditioner::names()},
         {"EigenPCG", {"none", "diagonal", "incompleteCholesky"}},
         {"PBiCGStab", {"none", "diagonal", "DILU"}}};
     for (const auto& [solverName, list] : allowed)

@@ -1,6 +1,7 @@
 #include "pressure/Preconditioner.hpp"
 
 #include "core/FatalError.hpp"
+#include "pressure/AggregationMultigridPreconditioner.hpp"
 #include "pressure/DiagonalPreconditioner.hpp"
 #include "pressure/IncompleteCholeskyPreconditioner.hpp"
 
@@ -9,8 +10,8 @@ namespace isph
 
 const std::vector<std::string>& Preconditioner::names()
 {
-    static const std::vector<std::string> list{"none", "diagonal", "DIC",  "blockDIC",
-                                               "IC0",  "blockIC0", "MIC0", "blockMIC0"};
+    static const std::vector<std::string> list{
+        "none", "diagonal", "DIC", "blockDIC", "IC0", "blockIC0", "MIC0", "blockMIC0", "AMG"};
     return list;
 }
 
@@ -33,6 +34,8 @@ std::unique_ptr<Preconditioner> Preconditioner::New(const std::string& name)
         return std::make_unique<IC>(IC::Fill::modified, false);
     if (name == "blockMIC0")
         return std::make_unique<IC>(IC::Fill::modified, true);
+    if (name == "AMG")
+        return std::make_unique<AggregationMultigridPreconditioner>();
     std::string expected;
     for (const std::string& n : names())
         expected += (expected.empty() ? "" : " ") + n;

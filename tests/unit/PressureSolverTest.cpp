@@ -17,6 +17,7 @@
 
 #include <omp.h>
 
+#include <iostream>
 #include <random>
 #include <utility>
 #include <vector>
@@ -96,25 +97,18 @@ ScalarField cholmodSolution(const SparseMatrix& A, const ScalarField& b)
 }
 
 const std::vector<std::pair<std::string, std::string>> allSolvers{
-    {"PCG", "none"},
-    {"PCG", "diagonal"},
-    {"PCG", "DIC"},
-    {"PCG", "blockDIC"},
-    {"PCG", "IC0"},
-    {"PCG", "blockIC0"},
-    {"PCG", "MIC0"},
-    {"PCG", "blockMIC0"},
-    {"EigenPCG", "none"},
-    {"EigenPCG", "diagonal"},
-    {"EigenPCG", "incompleteCholesky"},
-    {"PBiCGStab", "none"},
-    {"PBiCGStab", "diagonal"},
-    {"PBiCGStab", "DILU"},
-    {"CHOLMOD", "none"},
+    {"PCG", "none"},          {"PCG", "diagonal"},
+    {"PCG", "DIC"},           {"PCG", "blockDIC"},
+    {"PCG", "IC0"},           {"PCG", "blockIC0"},
+    {"PCG", "MIC0"},          {"PCG", "blockMIC0"},
+    {"PCG", "AMG"},           {"EigenPCG", "none"},
+    {"EigenPCG", "diagonal"}, {"EigenPCG", "incompleteCholesky"},
+    {"PBiCGStab", "none"},    {"PBiCGStab", "diagonal"},
+    {"PBiCGStab", "DILU"},    {"CHOLMOD", "none"},
     {"UMFPACK", "none"}};
 
-const std::vector<std::string> ourPreconditioners{"none", "diagonal", "DIC",  "blockDIC",
-                                                  "IC0",  "blockIC0", "MIC0", "blockMIC0"};
+const std::vector<std::string> ourPreconditioners{
+    "none", "diagonal", "DIC", "blockDIC", "IC0", "blockIC0", "MIC0", "blockMIC0", "AMG"};
 
 // Solves with every solver from x0 and compares with CHOLMOD's solution.
 void expectAllAgree(const SparseMatrix& A, const ScalarField& b, const ScalarField& x0,
@@ -230,6 +224,35 @@ TEST(PressureSolvers, ModifiedIncompleteCholeskyNeedsFewerIterations)
     }
     EXPECT_LT(iterations[1], iterations[0])
         << "IC0 " << iterations[0] << ", MIC0 " << iterations[1];
+}
+
+// The multigrid cycle removes the smooth error: its iterations hardly grow
+// with the grid, while incomplete Cholesky's grow like the grid's side.
+TEST(PressureSolvers, MultigridIterationsHardlyGrowWithTheGrid)
+{
+    std::vector<int> amg, mic;
+    for (const int n : {32, 64, 128})
+    {
+        const SparseMatrix A = poisson2D(n);
+        const ScalarField b = ScalarField::Ones(A.rows());
+        for (const char* pre : {"AMG", "MIC0"})
+        {
+            PressureSolverControls c;
+            c.solver = "PCG";
+            c.preconditioner = pre;
+            c.tolerance = 1e-8;
+            c.maxIter = 2000;
+            ScalarField x = ScalarField::Zero(A.rows());
+            const SolverPerformance perf = PressureSolver::New(c)->solve(A, b, x);
+            ASSERT_TRUE(perf.converged) << pre << " " << n << ": " << perf.message;
+            (std::string(pre) == "AMG" ? amg : mic).push_back(perf.iterations);
+        }
+    }
+    // 16 times the unknowns: MIC0's iterations about 4x, AMG's well under 2x.
+    EXPECT_LT(amg[2], 2 * amg[0]) << amg[0] << " " << amg[1] << " " << amg[2];
+    EXPECT_LT(amg[2], mic[2] / 2) << "AMG " << amg[2] << ", MIC0 " << mic[2];
+    std::cout << "PCG iterations on 32^2, 64^2, 128^2: AMG " << amg[0] << " " << amg[1] << " "
+              << amg[2] << ", MIC0 " << mic[0] << " " << mic[1] << " " << mic[2] << "\n";
 }
 
 TEST(PressureSolvers, RelTolStopsEarlier)

@@ -1,0 +1,336 @@
+#include "pressure/AggregationMultigridPreconditioner.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace isph
+{
+
+namespace
+{
+// A coupling counts for pairing when it is at least this fraction of the
+// node's strongest one (the classical strength threshold).
+constexpr scalar strongCoupling = 0.25;
+// Levels coarsen until the coarsest is small enough for a dense Cholesky
+// factorisation, or stop when a pass no longer halves the unknowns.
+constexpr std::size_t maxLevels = 25;
+constexpr std::size_t maxDenseSize = 1500;
+constexpr int coarsestSweeps = 20;
+// Levels with at least this many unknowns are smoothed by the whole team.
+constexpr std::size_t parallelLevelSize = 2000;
+// The coarse-grid correction is scaled up: a piecewise-constant prolongation
+// sees only part of the smooth error's energy, and over-correcting makes up
+// for it.  Below 2, the cycle stays a symmetric positive definite operator.
+// Measured (PCG to 1e-8 on the 32^2, 64^2, 128^2 five-point Poisson
+// matrices): 15, 22, 31 iterations unscaled, 12, 15, 19 at 1.5, 11, 13, 16
+// at 1.8 (MIC0: 29, 48, 92); 20 and 28 unscaled against 11 and 13.5 at 1.8
+// on the dam break's first steps at 7 316 and 24 616 particles.
+constexpr scalar coarseScale = 1.8;
+
+struct Csr
+{
+    std::vector<int> outer, inner;
+    std::vector<scalar> value;
+};
+
+// Pairs every node with its strongest unpaired negative coupling (if strong
+// enough); returns the number of pairs and singletons, map[i] their index.
+std::size_t pairwise(std::size_t n, const int* outer, const int* inner, const scalar* value,
+                     std::vector<int>& map)
+{
+    map.assign(n, -1);
+    std::size_t groups = 0;
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        if (map[i] >= 0)
+            continue;
+        scalar strongest = 0;
+        for (int e = outer[i]; e < outer[i + 1]; ++e)
+        {
+            if (static_cast<std::size_t>(inner[e]) != i)
+                strongest = std::max(strongest, -value[e]);
+        }
+        int partner = -1;
+        scalar best = 0;
+        for (int e = outer[i]; e < outer[i + 1]; ++e)
+        {
+            const int j = inner[e];
+            if (static_cast<std::size_t>(j) == i || map[static_cast<std::size_t>(j)] >= 0)
+                continue;
+            const scalar c = -value[e];
+            if (c > best && c >= strongCoupling * strongest)
+            {
+                best = c;
+                partner = j;
+            }
+        }
+        map[i] = static_cast<int>(groups);
+        if (partner >= 0)
+            map[static_cast<std::size_t>(partner)] = static_cast<int>(groups);
+        ++groups;
+    }
+    return groups;
+}
+
+// P^T A P for the piecewise-constant P of `map`: the sum of A's entries
+// between groups.  One pass over A, rows grouped with a counting sort.
+void galerkin(std::size_t n, const int* outer, const int* inner, const scalar* value,
+              const std::vector<int>& map, std::size_t groups, Csr& out)
+{
+    std::vector<int> start(groups + 1, 0);
+    for (std::size_t i = 0; i < n; ++i)
+        ++start[static_cast<std::size_t>(map[i]) + 1];
+    for (std::size_t I = 0; I < groups; ++I)
+        start[I + 1] += start[I];
+    std::vector<int> members(n);
+    {
+        std::vector<int> fill(start.begin(), start.end() - 1);
+        for (std::size_t i = 0; i < n; ++i)
+            members[static_cast<std::size_t>(fill[static_cast<std::size_t>(map[i])]++)] =
+                static_cast<int>(i);
+    }
+    out.outer.assign(groups + 1, 0);
+    out.inner.clear();
+    out.value.clear();
+    out.inner.reserve(static_cast<std::size_t>(outer[n]) / 2);
+    out.value.reserve(static_cast<std::size_t>(outer[n]) / 2);
+    std::vector<int> slot(groups, -1);
+    for (std::size_t I = 0; I < groups; ++I)
+    {
+        const int rowStart = static_cast<int>(out.inner.size());
+        for (int k = start[I]; k < start[I + 1]; ++k)
+        {
+            const auto i = static_cast<std::size_t>(members[static_cast<std::size_t>(k)]);
+            for (int e = outer[i]; e < outer[i + 1]; ++e)
+            {
+                const auto J = static_cast<std::size_t>(map[static_cast<std::size_t>(inner[e])]);
+                if (slot[J] >= rowStart)
+                {
+                    out.value[static_cast<std::size_t>(slot[J])] += value[e];
+                }
+                else
+                {
+                    slot[J] = static_cast<int>(out.inner.size());
+                    out.inner.push_back(static_cast<int>(J));
+                    out.value.push_back(value[e]);
+                }
+            }
+        }
+        out.outer[I + 1] = static_cast<int>(out.inner.size());
+    }
+}
+} // namespace
+
+bool AggregationMultigridPreconditioner::build(const SparseMatrix& A,
+                                               const std::vector<int>& diagonalPosition,
+                                               std::string& message)
+{
+    levels_.clear();
+    levels_.reserve(maxLevels);
+    {
+        Level fine;
+        fine.n = static_cast<std::size_t>(A.rows());
+        fine.outer = A.outerIndexPtr();
+        fine.inner = A.innerIndexPtr();
+        fine.value = A.valuePtr();
+        fine.diagonal = diagonalPosition;
+        levels_.push_back(std::move(fine));
+    }
+    std::vector<int> first, second;
+    Csr half;
+    while (levels_.back().n > coarsestSize && levels_.size() < maxLevels)
+    {
+        Level& L = levels_.back();
+        const std::size_t n1 = pairwise(L.n, L.outer, L.inner, L.value, first);
+        galerkin(L.n, L.outer, L.inner, L.value, first, n1, half);
+        const std::size_t n2 =
+            pairwise(n1, half.outer.data(), half.inner.data(), half.value.data(), second);
+        if (2 * n2 > L.n)
+            break; // no longer coarsening: the cycle ends here
+        Level coarse;
+        coarse.n = n2;
+        Csr c;
+        galerkin(n1, half.outer.data(), half.inner.data(), half.value.data(), second, n2, c);
+        coarse.ownOuter = std::move(c.outer);
+        coarse.ownInner = std::move(c.inner);
+        coarse.ownValue = std::move(c.value);
+        coarse.outer = coarse.ownOuter.data();
+        coarse.inner = coarse.ownInner.data();
+        coarse.value = coarse.ownValue.data();
+        coarse.diagonal.assign(n2, -1);
+        for (std::size_t I = 0; I < n2; ++I)
+        {
+            for (int e = coarse.outer[I]; e < coarse.outer[I + 1]; ++e)
+            {
+                if (static_cast<std::size_t>(coarse.inner[e]) == I)
+                    coarse.diagonal[I] = e;
+            }
+            if (coarse.diagonal[I] < 0 || !(coarse.value[coarse.diagonal[I]] > 0))
+            {
+                message = "AMG: coarse level " + std::to_string(levels_.size()) +
+                          " has a row without a positive diagonal: the matrix is not "
+                          "positive definite";
+                return false;
+            }
+        }
+        L.aggregate.resize(L.n);
+        for (std::size_t i = 0; i < L.n; ++i)
+            L.aggregate[i] = second[static_cast<std::size_t>(first[i])];
+        levels_.push_back(std::move(coarse));
+    }
+    for (Level& L : levels_)
+    {
+        L.x.assign(L.n, 0);
+        L.b.assign(L.n, 0);
+        L.r.assign(L.n, 0);
+    }
+    const Level& C = levels_.back();
+    denseCoarsest_ = C.n <= maxDenseSize;
+    if (denseCoarsest_)
+    {
+        Eigen::MatrixXd M =
+            Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(C.n), static_cast<Eigen::Index>(C.n));
+        for (std::size_t i = 0; i < C.n; ++i)
+            for (int e = C.outer[i]; e < C.outer[i + 1]; ++e)
+                M(static_cast<Eigen::Index>(i), C.inner[e]) += C.value[e];
+        coarsest_.compute(M);
+        if (coarsest_.info() != Eigen::Success)
+        {
+            message = "AMG: the coarsest matrix (" + std::to_string(C.n) +
+                      " unknowns) is not positive definite";
+            return false;
+        }
+    }
+    return true;
+}
+
+void AggregationMultigridPreconditioner::gaussSeidel(const Level& L, bool forward) const
+{
+    const auto n = static_cast<long>(L.n);
+    for (long k = 0; k < n; ++k)
+    {
+        const auto i = static_cast<std::size_t>(forward ? k : n - 1 - k);
+        scalar s = L.b[i];
+        for (int e = L.outer[i]; e < L.outer[i + 1]; ++e)
+            s -= L.value[e] * L.x[static_cast<std::size_t>(L.inner[e])];
+        L.x[i] += s / L.value[L.diagonal[i]];
+    }
+}
+
+void AggregationMultigridPreconditioner::cycle(std::size_t l) const
+{
+    const Level& L = levels_[l];
+    std::fill(L.x.begin(), L.x.end(), 0);
+    if (l + 1 == levels_.size())
+    {
+        if (denseCoarsest_)
+        {
+            Eigen::Map<const Eigen::VectorXd> b(L.b.data(), static_cast<Eigen::Index>(L.n));
+            Eigen::Map<Eigen::VectorXd>(L.x.data(), static_cast<Eigen::Index>(L.n)) =
+                coarsest_.solve(b);
+        }
+        else
+        {
+            for (int s = 0; s < coarsestSweeps; ++s)
+            {
+                gaussSeidel(L, true);
+                gaussSeidel(L, false);
+            }
+        }
+        return;
+    }
+    gaussSeidel(L, true);
+    const Level& C = levels_[l + 1];
+    std::fill(C.b.begin(), C.b.end(), 0);
+    for (std::size_t i = 0; i < L.n; ++i)
+    {
+        scalar s = L.b[i];
+        for (int e = L.outer[i]; e < L.outer[i + 1]; ++e)
+            s -= L.value[e] * L.x[static_cast<std::size_t>(L.inner[e])];
+        C.b[static_cast<std::size_t>(L.aggregate[i])] += s;
+    }
+    cycle(l + 1);
+    for (std::size_t i = 0; i < L.n; ++i)
+        L.x[i] += coarseScale * C.x[static_cast<std::size_t>(L.aggregate[i])];
+    gaussSeidel(L, false);
+}
+
+void AggregationMultigridPreconditioner::cycleTeam(std::size_t l, int thread, int team) const
+{
+    const Level& L = levels_[l];
+    if (team == 1 || L.n < parallelLevelSize || l + 1 == levels_.size())
+    {
+        if (thread == 0)
+            cycle(l);
+#pragma omp barrier
+        return;
+    }
+    // Each thread smooths its own rows, the other threads' rows taken at
+    // their values before the sweep (block Gauss-Seidel, Jacobi between the
+    // blocks): deterministic, and the forward/backward pair stays symmetric.
+    const auto [first, last] = rowRange(L.n, thread, team);
+    const int lo = static_cast<int>(first), hi = static_cast<int>(last);
+    for (std::size_t i = first; i < last; ++i)
+    {
+        scalar s = L.b[i];
+        for (int e = L.outer[i]; e < L.outer[i + 1]; ++e)
+        {
+            const int j = L.inner[e];
+            if (j >= lo && j < static_cast<int>(i))
+                s -= L.value[e] * L.x[static_cast<std::size_t>(j)];
+        }
+        L.x[i] = s / L.value[L.diagonal[i]]; // the rows after i, and the others', are still 0
+    }
+#pragma omp barrier
+    for (std::size_t i = first; i < last; ++i)
+    {
+        scalar s = L.b[i];
+        for (int e = L.outer[i]; e < L.outer[i + 1]; ++e)
+            s -= L.value[e] * L.x[static_cast<std::size_t>(L.inner[e])];
+        L.r[i] = s;
+    }
+#pragma omp barrier
+    const Level& C = levels_[l + 1];
+    if (thread == 0)
+    {
+        std::fill(C.b.begin(), C.b.end(), 0);
+        for (std::size_t i = 0; i < L.n; ++i)
+            C.b[static_cast<std::size_t>(L.aggregate[i])] += L.r[i];
+    }
+#pragma omp barrier
+    cycleTeam(l + 1, thread, team);
+    for (std::size_t i = first; i < last; ++i)
+    {
+        L.x[i] += coarseScale * C.x[static_cast<std::size_t>(L.aggregate[i])];
+        L.r[i] = L.x[i]; // the values before the backward sweep
+    }
+#pragma omp barrier
+    for (std::size_t k = last; k-- > first;)
+    {
+        scalar s = L.b[k];
+        for (int e = L.outer[k]; e < L.outer[k + 1]; ++e)
+        {
+            const int j = L.inner[e];
+            const scalar xj = (j >= lo && j < hi) ? L.x[static_cast<std::size_t>(j)]
+                                                  : L.r[static_cast<std::size_t>(j)];
+            s -= L.value[e] * xj;
+        }
+        L.x[k] += s / L.value[L.diagonal[k]];
+    }
+#pragma omp barrier
+}
+
+void AggregationMultigridPreconditioner::apply(const scalar* r, scalar* z, int thread,
+                                               int team) const
+{
+    const Level& F = levels_.front();
+    const auto [first, last] = rowRange(F.n, thread, team);
+    std::copy(r + first, r + last, F.b.begin() + static_cast<std::ptrdiff_t>(first));
+#pragma omp barrier
+    cycleTeam(0, thread, team);
+    std::copy(F.x.begin() + static_cast<std::ptrdiff_t>(first),
+              F.x.begin() + static_cast<std::ptrdiff_t>(last), z + first);
+#pragma omp barrier
+}
+
+} // namespace isph

@@ -13,6 +13,22 @@
 
 using namespace isph;
 
+namespace
+{
+// Column i of a lattice of spacing dx: `rows` particles at ((i + 1/2) dx, (j + 1/2) dx).
+void addColumn(ParticleSet& p, scalar dx, int i, int rows, ParticleType type, label& id,
+               scalar rho0)
+{
+    for (int j = 0; j < rows; ++j)
+    {
+        Vector r = Vector::Zero();
+        r[0] = (i + 0.5) * dx;
+        r[1] = (j + 0.5) * dx;
+        p.add(r, type, id++, Vector::Zero(), 0, rho0);
+    }
+}
+} // namespace
+
 TEST(SurfacePressureGradient, HydrostaticGradientOnTheTopRow)
 {
     const scalar dx = 0.02;
@@ -23,13 +39,7 @@ TEST(SurfacePressureGradient, HydrostaticGradientOnTheTopRow)
     const int ny = 10;
     label id = 0;
     for (int i = 0; i < nx; ++i)
-        for (int j = 0; j < ny; ++j)
-        {
-            Vector r = Vector::Zero();
-            r[0] = (i + 0.5) * dx;
-            r[1] = (j + 0.5) * dx;
-            p.add(r, ParticleType::fluid, id++, Vector::Zero(), 0, model.rho0);
-        }
+        addColumn(p, dx, i, ny, ParticleType::fluid, id, model.rho0);
     NeighbourList nl;
     nl.build(p, model.kernel.radius());
     computeSummationDensity(p, nl, model);
@@ -82,14 +92,8 @@ TEST(SurfacePressureGradient, DryWallAboveTheWaterIsNoPressureSample)
     const int nx = 10, ny = 10, wallTop = 16;
     label id = 0;
     for (int i = -3; i < nx; ++i)
-        for (int j = 0; j < (i < 0 ? wallTop : ny); ++j)
-        {
-            Vector r = Vector::Zero();
-            r[0] = (i + 0.5) * dx;
-            r[1] = (j + 0.5) * dx;
-            p.add(r, i < 0 ? ParticleType::wall : ParticleType::fluid, id++, Vector::Zero(), 0,
-                  model.rho0);
-        }
+        addColumn(p, dx, i, i < 0 ? wallTop : ny, i < 0 ? ParticleType::wall : ParticleType::fluid,
+                  id, model.rho0);
     NeighbourList nl;
     nl.build(p, model.kernel.radius());
     computeSummationDensity(p, nl, model);

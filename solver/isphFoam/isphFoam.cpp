@@ -208,8 +208,12 @@ int main(int argc, char* argv[])
                         cause << "the mechanical energy rose by " << growth << " of the start's "
                               << scaleName << " energy (maxEnergyGrowth " << control.maxEnergyGrowth
                               << " in " << control.file
-                              << "): the scheme is unstable for this case (for a disordered "
-                                 "start try pressureSource mixed; else a smaller maxCo)";
+                              << "): the scheme is unstable for this case ("
+                              << (settings.pressureSource == "densityInvariant"
+                                      ? "for a disordered start try pressureSource mixed; else "
+                                        "a smaller maxCo"
+                                      : "try a smaller maxCo or maxDeltaT")
+                              << ")";
                         stopWithError(cause.str());
                     }
                 }

@@ -89,34 +89,67 @@ void galerkin(std::size_t n, const int* outer, const int* inner, const scalar* v
             members[static_cast<std::size_t>(fill[static_cast<std::size_t>(map[i])]++)] =
                 static_cast<int>(i);
     }
+    // Two passes over the groups, in parallel: count each coarse row's
+    // distinct columns, then fill the rows in place.  slot[J]: where column J
+    // last went (the count pass: the last row that saw it).
     out.outer.assign(groups + 1, 0);
-    out.inner.clear();
-    out.value.clear();
-    out.inner.reserve(static_cast<std::size_t>(outer[n]) / 2);
-    out.value.reserve(static_cast<std::size_t>(outer[n]) / 2);
-    std::vector<int> slot(groups, -1);
-    for (std::size_t I = 0; I < groups; ++I)
+#pragma omp parallel
     {
-        const int rowStart = static_cast<int>(out.inner.size());
-        for (int k = start[I]; k < start[I + 1]; ++k)
+        std::vector<int> slot(groups, -1);
+#pragma omp for schedule(static)
+        for (std::size_t I = 0; I < groups; ++I)
         {
-            const auto i = static_cast<std::size_t>(members[static_cast<std::size_t>(k)]);
-            for (int e = outer[i]; e < outer[i + 1]; ++e)
+            int count = 0;
+            for (int k = start[I]; k < start[I + 1]; ++k)
             {
-                const auto J = static_cast<std::size_t>(map[static_cast<std::size_t>(inner[e])]);
-                if (slot[J] >= rowStart)
+                const auto i = static_cast<std::size_t>(members[static_cast<std::size_t>(k)]);
+                for (int e = outer[i]; e < outer[i + 1]; ++e)
                 {
-                    out.value[static_cast<std::size_t>(slot[J])] += value[e];
+                    const auto J =
+                        static_cast<std::size_t>(map[static_cast<std::size_t>(inner[e])]);
+                    if (slot[J] != static_cast<int>(I))
+                    {
+                        slot[J] = static_cast<int>(I);
+                        ++count;
+                    }
                 }
-                else
+            }
+            out.outer[I + 1] = count;
+        }
+#pragma omp single
+        {
+            for (std::size_t I = 0; I < groups; ++I)
+                out.outer[I + 1] += out.outer[I];
+            out.inner.resize(static_cast<std::size_t>(out.outer[groups]));
+            out.value.resize(static_cast<std::size_t>(out.outer[groups]));
+        } // (implicit barrier)
+        std::fill(slot.begin(), slot.end(), -1);
+#pragma omp for schedule(static)
+        for (std::size_t I = 0; I < groups; ++I)
+        {
+            const int rowStart = out.outer[I];
+            int next = rowStart;
+            for (int k = start[I]; k < start[I + 1]; ++k)
+            {
+                const auto i = static_cast<std::size_t>(members[static_cast<std::size_t>(k)]);
+                for (int e = outer[i]; e < outer[i + 1]; ++e)
                 {
-                    slot[J] = static_cast<int>(out.inner.size());
-                    out.inner.push_back(static_cast<int>(J));
-                    out.value.push_back(value[e]);
+                    const auto J =
+                        static_cast<std::size_t>(map[static_cast<std::size_t>(inner[e])]);
+                    if (slot[J] >= rowStart)
+                    {
+                        out.value[static_cast<std::size_t>(slot[J])] += value[e];
+                    }
+                    else
+                    {
+                        slot[J] = next;
+                        out.inner[static_cast<std::size_t>(next)] = static_cast<int>(J);
+                        out.value[static_cast<std::size_t>(next)] = value[e];
+                        ++next;
+                    }
                 }
             }
         }
-        out.outer[I + 1] = static_cast<int>(out.inner.size());
     }
 }
 } // namespace

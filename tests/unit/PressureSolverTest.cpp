@@ -9,6 +9,7 @@
 #include "dynamics/SphModel.hpp"
 #include "neighbourhood/NeighbourList.hpp"
 #include "particles/ParticleSet.hpp"
+#include "pressure/AggregationMultigridPreconditioner.hpp"
 #include "pressure/PressurePoissonEquation.hpp"
 
 #include "TestModel.hpp"
@@ -253,6 +254,46 @@ TEST(PressureSolvers, MultigridIterationsHardlyGrowWithTheGrid)
     EXPECT_LT(amg[2], mic[2] / 2) << "AMG " << amg[2] << ", MIC0 " << mic[2];
     std::cout << "PCG iterations on 32^2, 64^2, 128^2: AMG " << amg[0] << " " << amg[1] << " "
               << amg[2] << ", MIC0 " << mic[0] << " " << mic[1] << " " << mic[2] << "\n";
+}
+
+// The conjugate gradient needs M^-1 symmetric and positive definite: check
+// <M^-1 u, v> = <u, M^-1 v> and <M^-1 u, u> > 0 for the multigrid cycle on
+// the SPH matrix, with one thread and with two (the block smoother).
+TEST(PressureSolvers, MultigridCycleIsSymmetricPositiveDefinite)
+{
+    const SphSystem s = sphSystem(40);
+    const auto n = static_cast<std::size_t>(s.A.rows());
+    std::vector<int> diagonal(n);
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        for (int e = s.A.outerIndexPtr()[i]; e < s.A.outerIndexPtr()[i + 1]; ++e)
+            if (static_cast<std::size_t>(s.A.innerIndexPtr()[e]) == i)
+                diagonal[i] = e;
+    }
+    AggregationMultigridPreconditioner M;
+    std::string message;
+    ASSERT_TRUE(M.build(s.A, diagonal, message)) << message;
+    EXPECT_GE(M.levels(), 3u);
+    EXPECT_LE(M.unknowns(M.levels() - 1), AggregationMultigridPreconditioner::coarsestSize);
+    std::mt19937 rng(3);
+    std::normal_distribution<scalar> normal;
+    for (const int team : {1, 2})
+    {
+        for (int trial = 0; trial < 3; ++trial)
+        {
+            ScalarField u(n), v(n), Mu(n), Mv(n);
+            for (std::size_t i = 0; i < n; ++i)
+                u[i] = normal(rng), v[i] = normal(rng);
+#pragma omp parallel num_threads(team)
+            {
+                M.apply(u.data(), Mu.data(), omp_get_thread_num(), omp_get_num_threads());
+                M.apply(v.data(), Mv.data(), omp_get_thread_num(), omp_get_num_threads());
+            }
+            const scalar scale = Mu.norm() * v.norm();
+            EXPECT_NEAR(Mu.dot(v), u.dot(Mv), 1e-10 * scale) << team << " thread(s)";
+            EXPECT_GT(Mu.dot(u), 0) << team << " thread(s)";
+        }
+    }
 }
 
 TEST(PressureSolvers, RelTolStopsEarlier)

@@ -14,7 +14,8 @@ constexpr scalar strongCoupling = 0.25;
 // Levels coarsen until the coarsest is small enough for a dense Cholesky
 // factorisation, or stop when a pass no longer halves the unknowns.
 constexpr std::size_t maxLevels = 25;
-constexpr std::size_t maxDenseSize = 1500;
+// (Dense Cholesky of n unknowns costs n^3/3 a step: 400 is about 2e7 flops.)
+constexpr std::size_t maxDenseSize = 400;
 constexpr int coarsestSweeps = 20;
 // Levels with at least this many unknowns are smoothed by the whole team.
 constexpr std::size_t parallelLevelSize = 2000;
@@ -250,59 +251,59 @@ void AggregationMultigridPreconditioner::gaussSeidel(const Level& L, bool forwar
     }
 }
 
-void AggregationMultigridPreconditioner::cycle(std::size_t l) const
+void AggregationMultigridPreconditioner::solveCoarsest() const
+{
+    const Level& L = levels_.back();
+    if (denseCoarsest_)
+    {
+        Eigen::Map<const Eigen::VectorXd> b(L.b.data(), static_cast<Eigen::Index>(L.n));
+        Eigen::Map<Eigen::VectorXd>(L.x.data(), static_cast<Eigen::Index>(L.n)) =
+            coarsest_.solve(b);
+        return;
+    }
+    std::fill(L.x.begin(), L.x.end(), 0);
+    for (int s = 0; s < coarsestSweeps; ++s)
+    {
+        gaussSeidel(L, true);
+        gaussSeidel(L, false);
+    }
+}
+
+void AggregationMultigridPreconditioner::cycle(std::size_t l, int thread, int team) const
 {
     const Level& L = levels_[l];
-    std::fill(L.x.begin(), L.x.end(), 0);
     if (l + 1 == levels_.size())
     {
-        if (denseCoarsest_)
+        if (thread == 0)
+            solveCoarsest();
+        if (team > 1)
         {
-            Eigen::Map<const Eigen::VectorXd> b(L.b.data(), static_cast<Eigen::Index>(L.n));
-            Eigen::Map<Eigen::VectorXd>(L.x.data(), static_cast<Eigen::Index>(L.n)) =
-                coarsest_.solve(b);
-        }
-        else
-        {
-            for (int s = 0; s < coarsestSweeps; ++s)
-            {
-                gaussSeidel(L, true);
-                gaussSeidel(L, false);
-            }
+#pragma omp barrier
         }
         return;
     }
-    gaussSeidel(L, true);
-    const Level& C = levels_[l + 1];
-    std::fill(C.b.begin(), C.b.end(), 0);
-    for (std::size_t i = 0; i < L.n; ++i)
+    if (team > 1 && L.n < parallelLevelSize)
     {
-        scalar s = L.b[i];
-        for (int e = L.outer[i]; e < L.outer[i + 1]; ++e)
-            s -= L.value[e] * L.x[static_cast<std::size_t>(L.inner[e])];
-        C.b[static_cast<std::size_t>(L.aggregate[i])] += s;
-    }
-    cycle(l + 1);
-    for (std::size_t i = 0; i < L.n; ++i)
-        L.x[i] += coarseScale * C.x[static_cast<std::size_t>(L.aggregate[i])];
-    gaussSeidel(L, false);
-}
-
-void AggregationMultigridPreconditioner::cycleTeam(std::size_t l, int thread, int team) const
-{
-    const Level& L = levels_[l];
-    if (team == 1 || L.n < parallelLevelSize || l + 1 == levels_.size())
-    {
+        // Too small to share: thread 0 takes this level and those below.
         if (thread == 0)
-            cycle(l);
+            cycle(l, 0, 1);
 #pragma omp barrier
         return;
     }
+    const auto sync = [team]()
+    {
+        if (team > 1)
+        {
+#pragma omp barrier
+        }
+    };
     // Each thread smooths its own rows, the other threads' rows taken at
     // their values before the sweep (block Gauss-Seidel, Jacobi between the
     // blocks): deterministic, and the forward/backward pair stays symmetric.
+    // With one thread (team == 1) it is plain symmetric Gauss-Seidel.
     const auto [first, last] = rowRange(L.n, thread, team);
     const int lo = static_cast<int>(first), hi = static_cast<int>(last);
+    // Forward sweep from x = 0: the rows after i, and the other blocks, are still 0.
     for (std::size_t i = first; i < last; ++i)
     {
         scalar s = L.b[i];
@@ -312,9 +313,9 @@ void AggregationMultigridPreconditioner::cycleTeam(std::size_t l, int thread, in
             if (j >= lo && j < static_cast<int>(i))
                 s -= L.value[e] * L.x[static_cast<std::size_t>(j)];
         }
-        L.x[i] = s / L.value[L.diagonal[i]]; // the rows after i, and the others', are still 0
+        L.x[i] = s / L.value[L.diagonal[i]];
     }
-#pragma omp barrier
+    sync();
     for (std::size_t i = first; i < last; ++i)
     {
         scalar s = L.b[i];
@@ -322,7 +323,7 @@ void AggregationMultigridPreconditioner::cycleTeam(std::size_t l, int thread, in
             s -= L.value[e] * L.x[static_cast<std::size_t>(L.inner[e])];
         L.r[i] = s;
     }
-#pragma omp barrier
+    sync();
     const Level& C = levels_[l + 1];
     if (thread == 0)
     {
@@ -330,14 +331,14 @@ void AggregationMultigridPreconditioner::cycleTeam(std::size_t l, int thread, in
         for (std::size_t i = 0; i < L.n; ++i)
             C.b[static_cast<std::size_t>(L.aggregate[i])] += L.r[i];
     }
-#pragma omp barrier
-    cycleTeam(l + 1, thread, team);
+    sync();
+    cycle(l + 1, thread, team);
     for (std::size_t i = first; i < last; ++i)
     {
         L.x[i] += coarseScale * C.x[static_cast<std::size_t>(L.aggregate[i])];
         L.r[i] = L.x[i]; // the values before the backward sweep
     }
-#pragma omp barrier
+    sync();
     for (std::size_t k = last; k-- > first;)
     {
         scalar s = L.b[k];
@@ -350,7 +351,7 @@ void AggregationMultigridPreconditioner::cycleTeam(std::size_t l, int thread, in
         }
         L.x[k] += s / L.value[L.diagonal[k]];
     }
-#pragma omp barrier
+    sync();
 }
 
 void AggregationMultigridPreconditioner::apply(const scalar* r, scalar* z, int thread,
@@ -360,7 +361,7 @@ void AggregationMultigridPreconditioner::apply(const scalar* r, scalar* z, int t
     const auto [first, last] = rowRange(F.n, thread, team);
     std::copy(r + first, r + last, F.b.begin() + static_cast<std::ptrdiff_t>(first));
 #pragma omp barrier
-    cycleTeam(0, thread, team);
+    cycle(0, thread, team);
     std::copy(F.x.begin() + static_cast<std::ptrdiff_t>(first),
               F.x.begin() + static_cast<std::ptrdiff_t>(last), z + first);
 #pragma omp barrier

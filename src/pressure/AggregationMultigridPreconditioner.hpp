@@ -61,9 +61,9 @@ private:
         mutable std::vector<scalar> x, b, r;
     };
 
-    // The cycle from level l down, by one thread / by the whole team.
-    void cycle(std::size_t l) const;
-    void cycleTeam(std::size_t l, int thread, int team) const;
+    // The cycle from level l down, called by every thread of the team.
+    void cycle(std::size_t l, int thread, int team) const;
+    void solveCoarsest() const;
     void gaussSeidel(const Level& L, bool forward) const;
 
     std::vector<Level> levels_;

@@ -15,7 +15,7 @@ scalar maxDensityRate(const ParticleSet& p, const NeighbourList& nl, const SphMo
     const std::size_t n = p.size();
     const scalar r2max = model.kernel.radius() * model.kernel.radius();
     scalar worst = 0;
-#pragma omp parallel for schedule(static) reduction(max : worst)
+#pragma omp parallel for schedule(dynamic, 128) reduction(max : worst)
     for (std::size_t a = 0; a < n; ++a)
     {
         if (!isFluid(p.type[a]))

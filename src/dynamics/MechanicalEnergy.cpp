@@ -10,21 +10,22 @@ namespace isph
 
 namespace
 {
-// The height of r against gravity (0 without gravity).
-scalar height(const Vector& r, const Vector& g)
+// The unit vector against gravity (zero without gravity): height = up . r.
+Vector upward(const Vector& g)
 {
     const scalar gNorm = g.norm();
-    return gNorm > 0 ? -g.dot(r) / gNorm : 0;
+    return gNorm > 0 ? Vector(-g / gNorm) : Vector(Vector::Zero());
 }
 } // namespace
 
 scalar lowestFluidHeight(const ParticleSet& p, const Vector& g)
 {
+    const Vector up = upward(g);
     scalar lowest = std::numeric_limits<scalar>::max();
     for (std::size_t a = 0; a < p.size(); ++a)
     {
         if (isFluid(p.type[a]))
-            lowest = std::min(lowest, height(p.position[a], g));
+            lowest = std::min(lowest, up.dot(p.position[a]));
     }
     return lowest == std::numeric_limits<scalar>::max() ? 0 : lowest;
 }
@@ -34,6 +35,7 @@ MechanicalEnergy mechanicalEnergy(const ParticleSet& p, scalar mass, const Vecto
     scalar kinetic = 0;
     scalar potential = 0;
     const scalar gNorm = g.norm();
+    const Vector up = upward(g);
     const std::size_t n = p.size();
 #pragma omp parallel for schedule(static) reduction(+ : kinetic, potential)
     for (std::size_t a = 0; a < n; ++a)
@@ -41,7 +43,7 @@ MechanicalEnergy mechanicalEnergy(const ParticleSet& p, scalar mass, const Vecto
         if (!isFluid(p.type[a]))
             continue;
         kinetic += 0.5 * mass * p.velocity[a].squaredNorm();
-        potential += mass * gNorm * (height(p.position[a], g) - datum);
+        potential += mass * gNorm * (up.dot(p.position[a]) - datum);
     }
     return {kinetic, potential};
 }

@@ -190,6 +190,12 @@ int main(int argc, char* argv[])
             const bool limited = settings.found("compareUpTo");
             const double upTo =
                 settings.number("compareUpTo", std::numeric_limits<double>::infinity());
+            // The label of the compared range in the tables: "all" or "T<=3".
+            std::ostringstream rangeLabel;
+            if (limited)
+                rangeLabel << "T<=" << upTo;
+            else
+                rangeLabel << "all";
             std::ostringstream err;
             err.precision(6);
             err << "# sampleLeadingEdge: |Z - Z_exp| over the reference points inside the "
@@ -213,28 +219,19 @@ int main(int argc, char* argv[])
             };
             report("all", std::numeric_limits<double>::infinity());
             if (limited)
-            {
-                std::ostringstream name;
-                name << "T<=" << upTo;
-                report(name.str(), upTo);
-            }
+                report(rangeLabel.str(), upTo);
             // Beside the unshifted comparison, for the reader: the delay of
             // the measurement that fits best (Martin & Moyce's column was
             // not released instantaneously) and the errors with it.
             {
-                const double Tmax = limited ? upTo : std::numeric_limits<double>::infinity();
                 ErrorStatistics shifted;
-                const double delay = bestDelay(TmmSim, Zsim, reference, Tmax, 1.0, 0.005, shifted);
-                std::ostringstream range;
-                range << (limited ? "T<=" : "all");
-                if (limited)
-                    range << upTo;
+                const double delay = bestDelay(TmmSim, Zsim, reference, upTo, 1.0, 0.005, shifted);
                 err << "# with the best delay of the measurement, " << delay << " in T (T_exp - "
                     << delay << " compared; for information, not the comparison above)\n"
-                    << "delayed" << range.str() << " all " << shifted.count << ' ' << shifted.mean
-                    << ' ' << shifted.max << '\n';
+                    << "delayed" << rangeLabel.str() << " all " << shifted.count << ' '
+                    << shifted.mean << ' ' << shifted.max << '\n';
                 std::cout << "\nFor information only: delaying the measurement by dT = " << delay
-                          << " (the best fit in [0, 1]) gives, " << range.str() << ":\n";
+                          << " (the best fit in [0, 1]) gives, " << rangeLabel.str() << ":\n";
                 printStatistics(std::cout, "all, delayed", shifted);
             }
             writeFileAtomically(outDir / "leadingEdgeErrors.dat", err.str());

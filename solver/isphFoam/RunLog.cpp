@@ -22,7 +22,8 @@ RunLog::RunLog(std::ostream& out, const RunControl& control, const SolverSetting
          << "Particle mass " << s.model.mass << ", rho0 " << s.model.rho0
          << ", free surface where rho* < " << s.model.freeSurfaceRatio << " rho0\n"
          << "Pressure source " << s.pressureSource;
-    if (s.pressureSource == "mixed")
+    if (s.pressureSource == "mixed" ||
+        (s.pressureSource == "densityInvariant" && s.model.densitySourceWeight != 1))
         out_ << " (density weight " << s.model.densitySourceWeight << ")";
     out_ << "\n"
          << "Viscosity nu = " << s.viscosity.at(startTime)

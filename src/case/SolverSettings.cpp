@@ -97,12 +97,14 @@ SolverSettings readSolverSettings(const std::filesystem::path& caseDir, scalar s
     s.pressureSource = schemes.getWordOrDefault(
         "pressureSource", {"densityInvariant", "mixed", "velocityDivergence"}, "densityInvariant");
     s.model.divergenceSource = s.pressureSource != "densityInvariant";
+    // densityInvariant: the weight relaxes the density source (1, Shao &
+    // Gotoh's, corrects the whole density error in one step); mixed: the
+    // density term's weight beside div u*.
     s.model.densitySourceWeight =
-        s.pressureSource == "densityInvariant"
-            ? 1.0
-            : (s.pressureSource == "velocityDivergence"
-                   ? 0.0
-                   : schemes.getOrDefault<double>("densitySourceWeight", 0.05));
+        s.pressureSource == "velocityDivergence"
+            ? 0.0
+            : schemes.getOrDefault<double>("densitySourceWeight",
+                                           s.pressureSource == "densityInvariant" ? 1.0 : 0.05);
     s.model.dryWallExtrapolation =
         schemes.getWordOrDefault("dryWallPressure", {"extrapolated", "zero"}, "extrapolated") ==
         "extrapolated";
@@ -136,9 +138,12 @@ SolverSettings readSolverSettings(const std::filesystem::path& caseDir, scalar s
         if (!(s.model.shifting.coefficient > 0) || !(s.model.shifting.maxShift > 0))
             throw FatalError(sh.name() + ": expected coefficient > 0 and maxShift > 0");
     }
-    if (!(s.model.densitySourceWeight >= 0 && s.model.densitySourceWeight <= 1))
+    if (!(s.model.densitySourceWeight >= 0 && s.model.densitySourceWeight <= 1) ||
+        (s.pressureSource == "densityInvariant" && !(s.model.densitySourceWeight > 0)))
         throw FatalError(schemes.location("densitySourceWeight") +
-                         ": keyword 'densitySourceWeight': expected a value in [0, 1]");
+                         ": keyword 'densitySourceWeight': expected a value in " +
+                         (s.pressureSource == "densityInvariant" ? "(0, 1]" : "[0, 1]") +
+                         " for pressureSource " + s.pressureSource);
     s.kernelName = schemes.getWordOrDefault("kernel", {"cubicSpline", "wendlandC2"}, "cubicSpline");
     s.smoothingLengthRatio = readSmoothingLengthRatio(caseDir);
     s.model.freeSurfaceRatio = schemes.getOrDefault<double>("freeSurfaceDensityRatio", 0.99);

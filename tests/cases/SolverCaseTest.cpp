@@ -219,6 +219,22 @@ TEST(BadInput, SurfaceDivergenceOutOfRangeNamesKeywordAndRange)
         << log;
 }
 
+// densitySourceWeight relaxes the density-invariant source; at 0 that source
+// would make no pressure at all, so (0, 1] is asked for, with the keyword's line.
+TEST(BadInput, DensityInvariantSourceWeightZeroNamesKeywordAndRange)
+{
+    ScratchCase c = coarseDamBreak("BadDensitySourceWeight", 0.2, 0.05);
+    ASSERT_EQ(c.run("particleSetup"), 0);
+    c.set("system/sphSchemes", "freeSurfaceDensityRatio", "0.99; densitySourceWeight 0");
+    EXPECT_EQ(c.run("isphFoam"), 1);
+    const std::string log = c.log("isphFoam");
+    EXPECT_NE(log.find("system/sphSchemes:"), std::string::npos) << log;
+    EXPECT_NE(log.find("keyword 'densitySourceWeight': expected a value in (0, 1] for "
+                       "pressureSource densityInvariant"),
+              std::string::npos)
+        << log;
+}
+
 // A fixed deltaT too large for the flow (5e-3 s at dx = 0.05: the Courant
 // number passes maxCo as the front speeds up) is named in the log, and the
 // run writes nothing that is not finite.

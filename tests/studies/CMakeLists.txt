@@ -26,3 +26,12 @@ add_test(NAME study.convergence
          COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/convergenceStudy" ${study_args})
 set_tests_properties(study.convergence PROPERTIES LABELS study TIMEOUT 14400
                      ENVIRONMENT OMP_NUM_THREADS=1)
+
+# The still-water pressure floor of the solitary wave's schemes (issue #5;
+# tutorials/solitaryWaveRunup/README.md): eight 2 s tank runs, about 2 minutes.
+add_test(NAME study.stillWaterPressureNoise
+         COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/stillWaterPressureNoise" --bin "${ISPH_BIN_DIR}"
+                 --work "${CMAKE_CURRENT_BINARY_DIR}/stillWater"
+                 --out "${CMAKE_CURRENT_BINARY_DIR}/report/stillWaterPressureNoise.md")
+set_tests_properties(study.stillWaterPressureNoise PROPERTIES LABELS study TIMEOUT 1800
+                     ENVIRONMENT OMP_NUM_THREADS=1)

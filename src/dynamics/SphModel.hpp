@@ -26,8 +26,9 @@ struct SphModel
     // The source of the pressure Poisson equation,
     //   -div(grad P / rho) = densitySourceWeight (rho* - rho0)/(rho0 dt^2) - [div u*/dt],
     // the bracket only with divergenceSource.  The reference paper's
-    // density-invariant source is weight 1 without divergence; the mixed
-    // source (divergence plus a small density weight) is smoother.
+    // density-invariant source is weight 1 without divergence (a weight below
+    // 1 relaxes it: the density error is corrected over several steps); the
+    // mixed source (divergence plus a small density weight) is smoother.
     scalar densitySourceWeight = 1;
     bool divergenceSource = false;
 

@@ -129,7 +129,17 @@ double WriteSchedule::adjustDeltaT(double t, double dt)
 {
     if (control_.writeControl == WriteControl::adjustableRunTime)
     {
-        return landOn(t, dt, std::min(nextWriteTime(t), control_.endTime));
+        // A write time less than half a step before endTime is merged with
+        // it (written at endTime): landing on both would leave a sliver step
+        // between them, and the density-invariant source, which scales as
+        // 1/dt^2, turns a step 400 times shorter into a pressure kick that
+        // blew up the fine solitary wave on its last step (dt = 2.4e-6 s
+        // after landing on 6.7302776 for endTime 6.73028).
+        const double next = nextWriteTime(t);
+        const double target = next < control_.endTime && control_.endTime - next < 0.5 * dt
+                                  ? control_.endTime
+                                  : std::min(next, control_.endTime);
+        return landOn(t, dt, target);
     }
     if (control_.adjustTimeStep)
     {

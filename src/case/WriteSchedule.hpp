@@ -40,7 +40,8 @@ public:
     // order: the plan to the next landing is kept between calls).
     // adjustableRunTime: dt is spread over the steps to the next write time
     // (or endTime, if sooner) so that one of them lands on it exactly (as
-    // OpenFOAM: the n steps to it are made equal, so no tiny step is left).  Otherwise, with
+    // OpenFOAM: the n steps to it are made equal, so no tiny step is left);
+    // a write time less than half a step before endTime is written at endTime.  Otherwise, with
     // adjustTimeStep, the steps to endTime are evened out in the same way;
     // a fixed step is kept, the last one cut to end on endTime.  Never larger than
     // dt (1 + landingAllowance) (up to round-off).

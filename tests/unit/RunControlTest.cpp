@@ -402,6 +402,35 @@ TEST(RunControlWriteSchedule, PurgeKeepsLatestAndStart)
     EXPECT_EQ(timesToPurge(written, 1, 0.2).size(), 3u); // 0, 0.1, 0.3 go; 0.2 is the start
 }
 
+// endTime just past a write time (the fine solitary wave: 46 write intervals
+// end 2.4e-6 s before endTime): no sliver step after the last write time, the
+// run ends on endTime with that write.
+TEST(RunControlWriteSchedule, WriteTimeJustBeforeEndTimeLeavesNoSliverStep)
+{
+    const double endTime = 0.3 + 2e-5;
+    WriteSchedule s(control(WriteControl::adjustableRunTime, 0.1, endTime, 0.01), 0);
+    double t = 0;
+    double shortest = 1;
+    std::vector<double> writes;
+    for (label step = 1; step < 1000; ++step)
+    {
+        const double dt = s.adjustDeltaT(t, 0.01);
+        shortest = std::min(shortest, dt);
+        t += dt;
+        const bool write = s.isWriteStep(t, dt, step);
+        if (write)
+            writes.push_back(t);
+        if (s.stopAfter(t, write))
+            break;
+    }
+    EXPECT_NEAR(t, endTime, 1e-12);
+    EXPECT_GT(shortest, 0.005); // not 2e-5
+    ASSERT_EQ(writes.size(), 3u);
+    EXPECT_NEAR(writes[0], 0.1, 1e-12);
+    EXPECT_NEAR(writes[1], 0.2, 1e-12);
+    EXPECT_NEAR(writes[2], endTime, 1e-12);
+}
+
 TEST(RunControlWriteSchedule, AdjustableRunTimeEndsOnEndTime)
 {
     WriteSchedule s(control(WriteControl::adjustableRunTime, 0.05, 0.12, 0.007), 0);

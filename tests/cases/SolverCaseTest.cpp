@@ -203,6 +203,19 @@ TEST(EnergyGuard, StopsARunWhoseEnergyRisesAndSaysWhy)
         EXPECT_TRUE(allFinite(readParticleFile(t.particleFile()))) << t.name;
 }
 
+namespace
+{
+// The solver on a case whose setup is done and whose scheme file is then
+// spoiled: it exits 1 and its log names system/sphSchemes and says `expected`.
+void expectSchemeError(const ScratchCase& c, const std::string& expected)
+{
+    EXPECT_EQ(c.run("isphFoam"), 1);
+    const std::string log = c.log("isphFoam");
+    EXPECT_NE(log.find("system/sphSchemes:"), std::string::npos) << log;
+    EXPECT_NE(log.find(expected), std::string::npos) << log;
+}
+} // namespace
+
 // A scheme keyword with a value out of range: the file, the line and the
 // keyword, and the range expected.
 TEST(BadInput, SurfaceDivergenceOutOfRangeNamesKeywordAndRange)
@@ -211,12 +224,7 @@ TEST(BadInput, SurfaceDivergenceOutOfRangeNamesKeywordAndRange)
     ASSERT_EQ(c.run("particleSetup"), 0);
     c.set("system/sphSchemes", "freeSurfaceDetection", "densityAndDivergence");
     c.set("system/sphSchemes", "freeSurfacePositionDivergence", "2.5");
-    EXPECT_EQ(c.run("isphFoam"), 1);
-    const std::string log = c.log("isphFoam");
-    EXPECT_NE(log.find("system/sphSchemes:"), std::string::npos) << log;
-    EXPECT_NE(log.find("keyword 'freeSurfacePositionDivergence': expected a value in (0, 2)"),
-              std::string::npos)
-        << log;
+    expectSchemeError(c, "keyword 'freeSurfacePositionDivergence': expected a value in (0, 2)");
 }
 
 // densitySourceWeight relaxes the density-invariant source; at 0 that source
@@ -226,13 +234,8 @@ TEST(BadInput, DensityInvariantSourceWeightZeroNamesKeywordAndRange)
     ScratchCase c = coarseDamBreak("BadDensitySourceWeight", 0.2, 0.05);
     ASSERT_EQ(c.run("particleSetup"), 0);
     c.set("system/sphSchemes", "freeSurfaceDensityRatio", "0.99; densitySourceWeight 0");
-    EXPECT_EQ(c.run("isphFoam"), 1);
-    const std::string log = c.log("isphFoam");
-    EXPECT_NE(log.find("system/sphSchemes:"), std::string::npos) << log;
-    EXPECT_NE(log.find("keyword 'densitySourceWeight': expected a value in (0, 1] for "
-                       "pressureSource densityInvariant"),
-              std::string::npos)
-        << log;
+    expectSchemeError(c, "keyword 'densitySourceWeight': expected a value in (0, 1] for "
+                         "pressureSource densityInvariant");
 }
 
 // A fixed deltaT too large for the flow (5e-3 s at dx = 0.05: the Courant

@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -81,6 +82,34 @@ TimeDirectory timeDir(double value)
     t.value = value;
     t.name = std::to_string(value);
     return t;
+}
+
+// Drives a schedule from t = 0 with a constant wanted step until it stops:
+// the steps taken, the times written and where it ended.
+struct ScheduledRun
+{
+    std::vector<double> steps;
+    std::vector<double> writes;
+    double end = 0;
+};
+
+ScheduledRun runSchedule(WriteSchedule& s, double wanted)
+{
+    ScheduledRun run;
+    double t = 0;
+    for (label step = 1; step < 1000; ++step)
+    {
+        const double dt = s.adjustDeltaT(t, wanted);
+        run.steps.push_back(dt);
+        t += dt;
+        const bool write = s.isWriteStep(t, dt, step);
+        if (write)
+            run.writes.push_back(t);
+        if (s.stopAfter(t, write))
+            break;
+    }
+    run.end = t;
+    return run;
 }
 
 } // namespace
@@ -265,30 +294,18 @@ TEST(RunControlWriteSchedule, AdjustableRunTimeLandsOnWriteTimes)
     EXPECT_DOUBLE_EQ(s.nextWriteTime(0.05), 0.1);
     EXPECT_DOUBLE_EQ(s.nextWriteTime(0.1 + 1e-14), 0.15);
 
-    double t = 0;
-    std::vector<double> writes;
-    for (label step = 1; step < 1000; ++step)
+    const ScheduledRun run = runSchedule(s, 0.007);
+    for (const double dt : run.steps)
     {
-        const double dt = s.adjustDeltaT(t, 0.007);
         EXPECT_LE(dt, 0.007 * (1 + WriteSchedule::landingAllowance) * (1 + 1e-12));
         EXPECT_GT(dt, 0.007 / 2); // no tiny step left before a write time
-        t += dt;
-        const bool write = s.isWriteStep(t, dt, step);
-        if (write)
-        {
-            writes.push_back(t);
-        }
-        if (s.stopAfter(t, write))
-        {
-            break;
-        }
     }
-    ASSERT_EQ(writes.size(), 4u);
-    for (std::size_t k = 0; k < writes.size(); ++k)
+    ASSERT_EQ(run.writes.size(), 4u);
+    for (std::size_t k = 0; k < run.writes.size(); ++k)
     {
-        EXPECT_NEAR(writes[k], interval * (k + 1), 1e-12);
+        EXPECT_NEAR(run.writes[k], interval * (k + 1), 1e-12);
     }
-    EXPECT_NEAR(t, 0.2, 1e-12);
+    EXPECT_NEAR(run.end, 0.2, 1e-12);
 }
 
 // A wanted step that shrinks a little every step (a Courant limit as the
@@ -409,50 +426,22 @@ TEST(RunControlWriteSchedule, WriteTimeJustBeforeEndTimeLeavesNoSliverStep)
 {
     const double endTime = 0.3 + 2e-5;
     WriteSchedule s(control(WriteControl::adjustableRunTime, 0.1, endTime, 0.01), 0);
-    double t = 0;
-    double shortest = 1;
-    std::vector<double> writes;
-    for (label step = 1; step < 1000; ++step)
-    {
-        const double dt = s.adjustDeltaT(t, 0.01);
-        shortest = std::min(shortest, dt);
-        t += dt;
-        const bool write = s.isWriteStep(t, dt, step);
-        if (write)
-            writes.push_back(t);
-        if (s.stopAfter(t, write))
-            break;
-    }
-    EXPECT_NEAR(t, endTime, 1e-12);
-    EXPECT_GT(shortest, 0.005); // not 2e-5
-    ASSERT_EQ(writes.size(), 3u);
-    EXPECT_NEAR(writes[0], 0.1, 1e-12);
-    EXPECT_NEAR(writes[1], 0.2, 1e-12);
-    EXPECT_NEAR(writes[2], endTime, 1e-12);
+    const ScheduledRun run = runSchedule(s, 0.01);
+    EXPECT_NEAR(run.end, endTime, 1e-12);
+    EXPECT_GT(*std::min_element(run.steps.begin(), run.steps.end()), 0.005); // not 2e-5
+    ASSERT_EQ(run.writes.size(), 3u);
+    EXPECT_NEAR(run.writes[0], 0.1, 1e-12);
+    EXPECT_NEAR(run.writes[1], 0.2, 1e-12);
+    EXPECT_NEAR(run.writes[2], endTime, 1e-12);
 }
 
 TEST(RunControlWriteSchedule, AdjustableRunTimeEndsOnEndTime)
 {
     WriteSchedule s(control(WriteControl::adjustableRunTime, 0.05, 0.12, 0.007), 0);
-    double t = 0;
-    std::vector<double> writes;
-    for (label step = 1; step < 1000; ++step)
-    {
-        const double dt = s.adjustDeltaT(t, 0.007);
-        t += dt;
-        const bool write = s.isWriteStep(t, dt, step);
-        if (write)
-        {
-            writes.push_back(t);
-        }
-        if (s.stopAfter(t, write))
-        {
-            break;
-        }
-    }
-    ASSERT_EQ(writes.size(), 3u);
-    EXPECT_NEAR(writes[0], 0.05, 1e-12);
-    EXPECT_NEAR(writes[1], 0.1, 1e-12);
-    EXPECT_NEAR(writes[2], 0.12, 1e-12);
-    EXPECT_NEAR(t, 0.12, 1e-12);
+    const ScheduledRun run = runSchedule(s, 0.007);
+    ASSERT_EQ(run.writes.size(), 3u);
+    EXPECT_NEAR(run.writes[0], 0.05, 1e-12);
+    EXPECT_NEAR(run.writes[1], 0.1, 1e-12);
+    EXPECT_NEAR(run.writes[2], 0.12, 1e-12);
+    EXPECT_NEAR(run.end, 0.12, 1e-12);
 }

@@ -28,7 +28,7 @@ set_tests_properties(study.convergence PROPERTIES LABELS study TIMEOUT 14400
                      ENVIRONMENT OMP_NUM_THREADS=1)
 
 # The still-water pressure floor of the solitary wave's schemes (issue #5;
-# tutorials/solitaryWaveRunup/README.md): eight 2 s tank runs, about 2 minutes.
+# tutorials/solitaryWaveRunup/README.md): eight 2 s tank runs, about 3 minutes.
 add_test(NAME study.stillWaterPressureNoise
          COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/stillWaterPressureNoise" --bin "${ISPH_BIN_DIR}"
                  --work "${CMAKE_CURRENT_BINARY_DIR}/stillWater"

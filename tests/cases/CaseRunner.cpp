@@ -15,8 +15,22 @@ ScratchCase::ScratchCase(const std::string& tutorial, const std::string& name)
 {
     std::filesystem::remove_all(dir_);
     std::filesystem::create_directories(dir_.parent_path());
-    std::filesystem::copy(std::filesystem::path(ISPH_SOURCE_DIR) / "tutorials" / tutorial, dir_,
-                          std::filesystem::copy_options::recursive);
+    // The case's input only: a run of the tutorial in the source tree leaves
+    // time directories, logs and postProcessing/ there, which are not input.
+    namespace fs = std::filesystem;
+    const fs::path source = fs::path(ISPH_SOURCE_DIR) / "tutorials" / tutorial;
+    fs::create_directories(dir_);
+    for (const fs::directory_entry& e : fs::directory_iterator(source))
+    {
+        const std::string name = e.path().filename().string();
+        const bool input = e.is_directory() ? (name == "constant" || name == "system" ||
+                                               name == "plot" || name == "validation")
+                                            : name.rfind("log.", 0) != 0 &&
+                                                  e.path().extension() != ".series" &&
+                                                  e.path().extension() != ".pvd";
+        if (input)
+            fs::copy(e.path(), dir_ / name, fs::copy_options::recursive);
+    }
 }
 
 void ScratchCase::set(const std::string& file, const std::string& keyword,

@@ -1,0 +1,103 @@
+#pragma once
+// Run-time selection of a model, as OpenFOAM's: a family (free-surface
+// detector, pressure source, shifting, ...) has one table of its registered
+// types, each a name and a constructor that reads the model's coefficients
+// from its own sub-dictionary,
+//   freeSurface { type densityAndDivergence; densityRatio 0.99; positionDivergence 1.5; }
+// New() looks the sub-dictionary up in its parent (system/sphSchemes), reads
+// `type`, builds the model and rejects any coefficient the model did not
+// read.  An absent sub-dictionary selects the family's default type with
+// its default coefficients; an unknown type is an error with file:line that
+// lists the registered ones and the nearest.  The tables are written out in
+// the family's own .cpp (a static library drops self-registering objects
+// that nothing references).
+#include "core/FatalError.hpp"
+#include "dictionary/Dictionary.hpp"
+#include "dictionary/ModelCoefficients.hpp"
+
+#include <functional>
+#include <memory>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace isph
+{
+
+template <class Base, class... Args> class ModelTable
+{
+public:
+    using Constructor = std::function<std::unique_ptr<Base>(const ModelCoefficients&, Args...)>;
+    struct Type
+    {
+        std::string name;
+        Constructor construct;
+    };
+
+    ModelTable(std::string family, std::string defaultType, std::vector<Type> types)
+        : family_(std::move(family)), default_(std::move(defaultType)), types_(std::move(types))
+    {
+    }
+
+    const std::string& family() const { return family_; }
+    const std::string& defaultType() const { return default_; }
+
+    std::vector<std::string> names() const
+    {
+        std::vector<std::string> list;
+        for (const Type& t : types_)
+            list.push_back(t.name);
+        return list;
+    }
+
+    // The model parent.subDict(family) names, or the default type when the
+    // parent has no such entry.
+    std::unique_ptr<Base> New(const Dictionary& parent, Args... args) const
+    {
+        if (!parent.found(family_))
+        {
+            Dictionary empty;
+            return build(empty, default_, args...);
+        }
+        if (!parent.isDict(family_))
+            throw FatalError(parent.location(family_) + ": keyword '" + family_ +
+                             "': expected a sub-dictionary " + family_ + " { type " + default_ +
+                             "; ... } with type one of (" + joined() + ")");
+        const Dictionary& dict = parent.subDict(family_);
+        const std::string type =
+            dict.found("type") ? dict.getWord("type", names()) : default_;
+        return build(dict, type, args...);
+    }
+
+    // The model of the given type with the coefficients of `dict`.
+    std::unique_ptr<Base> build(const Dictionary& dict, const std::string& type,
+                                Args... args) const
+    {
+        for (const Type& t : types_)
+        {
+            if (t.name != type)
+                continue;
+            const ModelCoefficients coefficients(dict, type);
+            std::unique_ptr<Base> model = t.construct(coefficients, args...);
+            rejectUnknownCoefficients(dict, family_ + " type " + type, coefficients.read());
+            return model;
+        }
+        throw FatalError(family_ + ": unknown type '" + type + "': expected one of (" + joined() +
+                         ")");
+    }
+
+private:
+    std::string joined() const
+    {
+        std::string list;
+        for (const Type& t : types_)
+            list += (list.empty() ? "" : " ") + t.name;
+        return list;
+    }
+
+    std::string family_;
+    std::string default_;
+    std::vector<Type> types_;
+};
+
+} // namespace isph

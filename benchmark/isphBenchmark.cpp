@@ -6,8 +6,7 @@
 #include "case/SolverSettings.hpp"
 #include "core/FatalError.hpp"
 #include "dictionary/Dictionary.hpp"
-#include "dynamics/ProjectionStep.hpp"
-#include "dynamics/TimeStepControl.hpp"
+#include "driver/StepDriver.hpp"
 #include "setup/ParticleGenerator.hpp"
 #include "setup/ParticleSetupSpecReader.hpp"
 
@@ -129,7 +128,8 @@ double containerBytes(const SolverFields& f, const PressureSolverControls& c)
                    capacityBytes(p.pressure) + capacityBytes(p.density) + capacityBytes(p.type) +
                    capacityBytes(p.id) + capacityBytes(p.wallId) + capacityBytes(p.freeSurface);
     bytes +=
-        capacityBytes(f.oldPosition) + capacityBytes(f.oldVelocity) + capacityBytes(f.acceleration);
+        capacityBytes(f.oldPosition) + capacityBytes(f.oldVelocity) + capacityBytes(f.acceleration) +
+        capacityBytes(f.source);
     bytes += static_cast<double>(f.neighbours.bytes());
     const SparseMatrix& A = f.poisson.matrix();
     const double rows = static_cast<double>(A.rows());
@@ -170,7 +170,12 @@ Setup makeSetup(const Options& o, double fluidParticles)
     s.fluid = s.particles.count(ParticleType::fluid);
     s.settings = readSolverSettings(o.caseDir, s.particles.spacing, std::cerr);
     if (!o.solver.empty())
+    {
         s.settings.pressureSolver.solver = o.solver;
+        for (const PressureSolver::Type& t : PressureSolver::types())
+            if (t.name == o.solver) // the solver's default, unless -preconditioner names one
+                s.settings.pressureSolver.preconditioner = t.preconditioners.front();
+    }
     if (!o.preconditioner.empty())
         s.settings.pressureSolver.preconditioner = o.preconditioner;
     s.control = RunControl::read(o.caseDir, std::cerr);
@@ -193,67 +198,45 @@ struct RunResult
 // endTime, all timed), the step sequence of isphFoam without any output.
 RunResult run(const Setup& s, int warmup, int steps, double endTime)
 {
-    const SphModel& model = s.settings.model;
-    SolverFields f;
-    f.particles = s.particles;
-    f.neighbourSkin =
-        model.spacing * (s.control.adjustTimeStep ? std::max(0.4, 2.5 * s.control.maxCo) : 0.5);
-    const auto detectorPtr = makeFreeSurfaceDetector(model); // as isphFoam: the case's choice
-    const FreeSurfaceDetector& detector = *detectorPtr;
-    const auto solver = PressureSolver::New(s.settings.pressureSolver);
-    TimeStepSettings ts;
-    ts.adjustable = s.control.adjustTimeStep;
-    ts.deltaT = s.control.deltaT;
-    ts.maxCo = s.control.maxCo;
-    ts.maxDeltaT = s.control.maxDeltaT;
-    TimeStepControl timeStep(ts, model.spacing, model.kernel.h());
-
-    StepReport last;
-    last.maxSpeed = maxFluidSpeed(f.particles);
-    last.maxAcceleration = model.g.norm();
+    StepDriver driver(s.settings, s.control, ParticleFile{s.particles, 0, {}, {}}, false);
     RunResult result;
     double t = 0;
     double start = omp_get_wtime();
+    PhaseTimes atWarmup;
     const int total = endTime > 0 ? -1 : warmup + steps;
     for (int step = 0; total < 0 ? t < endTime - 1e-12 : step < total; ++step)
     {
         if (step == warmup && endTime <= 0)
         {
-            f.times = PhaseTimes{};
+            atWarmup = driver.times();
             result.iterations = 0;
             start = omp_get_wtime();
         }
-        const scalar nu = s.settings.viscosity.at(t);
-        const TimeStepChoice choice = timeStep.choose(last.maxSpeed, last.maxAcceleration, nu);
+        const TimeStepChoice choice = driver.choose(t);
         double dt = choice.deltaT;
         if (endTime > 0)
             dt = std::min(dt, endTime - t);
-        timeStep.accept(choice);
-        t += dt;
-        StepReport report;
-        updateNeighbours(f, model);
-        predict(f, model, nu, dt, report);
-        solvePressure(f, model, detector, *solver, dt, report);
-        if (!report.solve.converged)
+        const StepOutcome outcome = driver.advance(t, dt, choice);
+        if (!outcome.failure.empty())
         {
-            result.failure = "step " + std::to_string(step) + ": " + report.solve.solverName +
-                             ": " + report.solve.message;
+            result.failure = "step " + std::to_string(step) + ": " + outcome.failure;
             break;
         }
-        correct(f, model, dt, report);
-        if (s.settings.domain)
-            removeEscapedParticles(f, *s.settings.domain);
-        result.iterations += report.solve.iterations;
+        t += dt;
+        result.iterations += outcome.report.solve.iterations;
         ++result.steps;
-        last = report;
     }
     result.wall = omp_get_wtime() - start;
     if (endTime <= 0)
         result.steps -= std::min(result.steps, warmup);
-    result.times = f.times;
+    const PhaseTimes& all = driver.times();
+    result.times.neighbours = all.neighbours - atWarmup.neighbours;
+    result.times.sweeps = all.sweeps - atWarmup.sweeps;
+    result.times.assembly = all.assembly - atWarmup.assembly;
+    result.times.solve = all.solve - atWarmup.solve;
     result.simulated = t;
-    result.bytes = containerBytes(f, s.settings.pressureSolver);
-    result.particles = f.particles.size();
+    result.bytes = containerBytes(driver.fields(), s.settings.pressureSolver);
+    result.particles = driver.particles().size();
     return result;
 }
 

@@ -13,6 +13,13 @@ set_target_properties(unitTests PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_CUR
 gtest_discover_tests(unitTests PROPERTIES LABELS unit ENVIRONMENT OMP_NUM_THREADS=1
                      DISCOVERY_TIMEOUT 60)
 
+# The module layering of src/CMakeLists.txt, checked on the sources.
+add_test(NAME Layering.ModulesIncludeOnlyWhatTheyDeclare
+         COMMAND ${CMAKE_COMMAND} -DSOURCE=${PROJECT_SOURCE_DIR}/src
+                 -DMODULES_FILE=${PROJECT_BINARY_DIR}/isphModules.cmake
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/layering.cmake)
+set_tests_properties(Layering.ModulesIncludeOnlyWhatTheyDeclare PROPERTIES LABELS unit)
+
 if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/cases/CMakeLists.txt")
   add_subdirectory(cases)
 endif()

@@ -17,16 +17,12 @@ RunLog::RunLog(std::ostream& out, const RunControl& control, const SolverSetting
     out_ << "Particles: " << p.count(ParticleType::fluid) << " fluid, "
          << p.count(ParticleType::wall) << " wall, " << p.count(ParticleType::dummy)
          << " dummy; spacing " << s.model.spacing << "\n"
-         << "Kernel " << s.kernelName << ", h = " << s.smoothingLengthRatio
+         << "Kernel " << s.kernel.name() << ", h = " << s.kernel.smoothingLengthRatio
          << " dx = " << s.model.kernel.h() << ", support " << s.model.kernel.radius() << "\n"
-         << "Particle mass " << s.model.mass << ", rho0 " << s.model.rho0
-         << ", free surface where rho* < " << s.model.freeSurfaceRatio << " rho0\n"
-         << "Pressure source " << s.pressureSource;
-    if (s.pressureSource == "mixed" ||
-        (s.pressureSource == "densityInvariant" && s.model.densitySourceWeight != 1))
-        out_ << " (density weight " << s.model.densitySourceWeight << ")";
-    out_ << "\n"
-         << "Viscosity nu = " << s.viscosity.at(startTime)
+         << "Particle mass " << s.model.mass << ", rho0 " << s.model.rho0 << "\n";
+    for (const auto& [family, selection] : s.schemes.summary)
+        out_ << family << " " << selection << "\n";
+    out_ << "Viscosity nu = " << s.viscosity.at(startTime)
          << (s.viscosity.isTable() ? " (table)" : "")
          << (s.viscosity.maximum() > 0 ? "" : " (inviscid: no viscous sweep)") << "\n"
          << "Pressure solver " << s.pressureSolver.solver << " (" << s.pressureSolver.preconditioner

@@ -4,6 +4,7 @@
 // density deviation; per write the time left; at the end the execution and
 // clock times.
 #include "case/RunControl.hpp"
+#include "case/SolverSettings.hpp"
 #include "dynamics/ProjectionStep.hpp"
 
 #include <chrono>

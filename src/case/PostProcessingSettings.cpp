@@ -19,7 +19,7 @@ CaseConstants readCaseConstants(const std::filesystem::path& caseDir)
     c.g = gDict.get<Eigen::Vector3d>("value").norm();
     if (!(c.g > 0))
         throw FatalError(gDict.location("value") + ": keyword 'value': gravity must not be zero");
-    c.smoothingLengthRatio = readSmoothingLengthRatio(caseDir);
+    c.smoothingLengthRatio = readKernelModel(caseDir).smoothingLengthRatio;
     return c;
 }
 

@@ -2,11 +2,14 @@
 // The solver's own dictionaries, read into the structures the physics uses:
 //   constant/physicalProperties  rho, nu (a constant, or "nu table ((t nu) ...)")
 //   constant/g                   value (gx gy gz)
-//   system/sphSchemes            kernel, smoothingLengthRatio (h/dx), freeSurfaceDensityRatio
+//   system/sphSchemes            the scheme: one model per family (dynamics/SphSchemes.hpp)
 //   system/sphSolution           p { solver; preconditioner; tolerance; relTol; maxIter; }
 //   system/particleSetupDict     domain { min; max; }: particles leaving it are removed
 #include "dynamics/SphModel.hpp"
+#include "dynamics/SphSchemes.hpp"
 #include "dynamics/Viscosity.hpp"
+#include "kernels/KernelModel.hpp"
+#include "particles/DomainBounds.hpp"
 #include "pressure/PressureSolver.hpp"
 
 #include <filesystem>
@@ -17,34 +20,24 @@
 namespace isph
 {
 
-struct DomainBounds
-{
-    Vector min = Vector::Zero();
-    Vector max = Vector::Zero();
-    bool contains(const Vector& r) const
-    {
-        return (r.array() >= min.array()).all() && (r.array() <= max.array()).all();
-    }
-};
-
 struct SolverSettings
 {
     SphModel model;
+    KernelModel kernel;
+    SphSchemes schemes;
     Viscosity viscosity;
     PressureSolverControls pressureSolver;
     std::optional<DomainBounds> domain;
-    std::string kernelName;
-    std::string pressureSource = "densityInvariant";
-    scalar smoothingLengthRatio = 1.3;
 };
 
 // Reads every dictionary above for a case whose particles have `spacing`.
-// Unknown keywords are warned about on `warnings`.
+// Unknown keywords are warned about on `warnings` (in the scheme's models
+// they are errors).
 SolverSettings readSolverSettings(const std::filesystem::path& caseDir, scalar spacing,
                                   std::ostream& warnings);
 
-// The smoothing-length ratio h/dx of system/sphSchemes (particleSetup needs
-// it for the number of dummy layers before any particle exists).
-scalar readSmoothingLengthRatio(const std::filesystem::path& caseDir);
+// The kernel of system/sphSchemes (particleSetup and the utilities need its
+// smoothing length before any particle exists).
+KernelModel readKernelModel(const std::filesystem::path& caseDir);
 
 } // namespace isph

@@ -1,7 +1,10 @@
 #include "dictionary/DictionaryParser.hpp"
 
+#include "dictionary/EtcDirectories.hpp"
+
 #include "core/FatalError.hpp"
 
+#include <algorithm>
 #include <cctype>
 #include <cerrno>
 #include <cmath>
@@ -679,6 +682,10 @@ void DictionaryParser::parseDirective(Dictionary& dict, const Token& directive)
     {
         parseInclude(dict, directive, true);
     }
+    else if (directive.text == "#includeEtc")
+    {
+        parseIncludeEtc(dict, directive);
+    }
     else if (directive.text == "#inputMode")
     {
         const Token& mode = next();
@@ -715,8 +722,53 @@ void DictionaryParser::parseDirective(Dictionary& dict, const Token& directive)
     else
     {
         fail(directive.line, "unknown or unsupported directive '" + directive.text +
-                                 "' (supported: #include, #includeIfPresent, #inputMode, #remove)");
+                                 "' (supported: #include, #includeIfPresent, #includeEtc, #inputMode, #remove)");
     }
+}
+
+void DictionaryParser::parseIncludeEtc(Dictionary& dict, const Token& directive)
+{
+    const Token& name = next();
+    if (name.kind != Kind::string && name.kind != Kind::word)
+    {
+        fail(directive.line, directive.text + ": expected a file name in quotes, found '" +
+                                 describeToken(name) + "'");
+    }
+    const std::vector<fs::path> dirs = etcDirectories();
+    std::error_code ec;
+    for (const fs::path& dir : dirs)
+    {
+        const fs::path candidate = (dir / name.text).lexically_normal();
+        if (fs::is_regular_file(candidate, ec))
+        {
+            includeFile(dict, directive, candidate, false);
+            return;
+        }
+    }
+    std::string searched;
+    for (const fs::path& dir : dirs)
+        searched += (searched.empty() ? "" : " ") + dir.string();
+    // What the folder does hold, where it exists: a misspelt preset name.
+    std::string available;
+    const fs::path folder = fs::path(name.text).parent_path();
+    for (const fs::path& dir : dirs)
+    {
+        if (!fs::is_directory(dir / folder, ec))
+            continue;
+        std::vector<std::string> names;
+        for (const fs::directory_entry& e : fs::directory_iterator(dir / folder, ec))
+            if (e.is_regular_file(ec))
+                names.push_back(e.path().filename().string());
+        std::sort(names.begin(), names.end());
+        for (const std::string& n : names)
+            available += (available.empty() ? "" : " ") + n;
+        break;
+    }
+    fail(directive.line, "#includeEtc: '" + name.text + "' is in none of the etc folders (" +
+                             (searched.empty() ? std::string("none found") : searched) + ")" +
+                             (available.empty() ? std::string()
+                                                : "; " + folder.string() + " holds (" +
+                                                      available + ")"));
 }
 
 void DictionaryParser::parseInclude(Dictionary& dict, const Token& directive, bool optional)
@@ -732,6 +784,12 @@ void DictionaryParser::parseInclude(Dictionary& dict, const Token& directive, bo
     {
         path = (baseDir_ / path).lexically_normal();
     }
+    includeFile(dict, directive, path, optional);
+}
+
+void DictionaryParser::includeFile(Dictionary& dict, const Token& directive,
+                                   const fs::path& path, bool optional)
+{
     const std::string display = path.string();
 
     std::error_code ec;
@@ -784,6 +842,21 @@ void DictionaryParser::parseInclude(Dictionary& dict, const Token& directive, bo
     context_.chain.pop_back();
 }
 
+namespace
+{
+// A model sub-dictionary (one with a `type`) that names another type than
+// the one it meets replaces it: the old type's coefficients mean nothing to
+// the new one.  The same type (or none) merges keyword by keyword.
+bool namesAnotherType(const Dictionary& existing, const Dictionary& incoming)
+{
+    if (!existing.found("type") || !incoming.found("type"))
+        return false;
+    const DictEntry& a = existing.entry("type");
+    const DictEntry& b = incoming.entry("type");
+    return a.values.empty() || b.values.empty() || a.values.back().text != b.values.back().text;
+}
+} // namespace
+
 void DictionaryParser::addEntry(Dictionary& dict, DictEntry entry, const std::string& file)
 {
     const std::string keyword = entry.keyword;
@@ -793,7 +866,7 @@ void DictionaryParser::addEntry(Dictionary& dict, DictEntry entry, const std::st
         {
             continue;
         }
-        if (existing.dict && entry.dict)
+        if (existing.dict && entry.dict && !namesAnotherType(*existing.dict, *entry.dict))
         {
             Dictionary& target = *existing.dict;
             for (const DictEntry& e : entry.dict->entries_)

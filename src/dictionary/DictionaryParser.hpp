@@ -73,6 +73,10 @@ private:
     void parseEntry(Dictionary& dict, const Token& keyword);
     void parseDirective(Dictionary& dict, const Token& directive);
     void parseInclude(Dictionary& dict, const Token& directive, bool optional);
+    // #includeEtc "caseDicts/...": the file in the first of etcDirectories() that has it.
+    void parseIncludeEtc(Dictionary& dict, const Token& directive);
+    void includeFile(Dictionary& dict, const Token& directive, const std::filesystem::path& path,
+                     bool optional);
     void copyDictionary(Dictionary& dict, const Token& variable);
     void parseValue(std::vector<DictValue>& out, bool inList);
     DictValue parseList(int openLine);

@@ -5,6 +5,7 @@
 // sub-dictionary is an error (see ModelTable), found after construction.
 #include "dictionary/Dictionary.hpp"
 
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -25,7 +26,11 @@ public:
     template <class T> T get(const std::string& keyword, const T& deflt) const
     {
         read_.push_back(keyword);
-        return dict_.getOrDefault<T>(keyword, deflt);
+        const T value = dict_.getOrDefault<T>(keyword, deflt);
+        std::ostringstream text;
+        text << value;
+        note(keyword, text.str());
+        return value;
     }
 
     // A word among `allowed` (the error lists them and the nearest).
@@ -33,7 +38,9 @@ public:
                         const std::string& deflt) const
     {
         read_.push_back(keyword);
-        return dict_.getWordOrDefault(keyword, allowed, deflt);
+        const std::string value = dict_.getWordOrDefault(keyword, allowed, deflt);
+        note(keyword, value);
+        return value;
     }
 
     // FatalError at the keyword's line unless `ok`: "<file>:<line>: keyword
@@ -44,10 +51,22 @@ public:
     // The coefficients looked up so far (the valid names).
     const std::vector<std::string>& read() const { return read_; }
 
+    // "type (keyword value, ...)" of what was read, for the log.
+    std::string summary() const
+    {
+        return summary_.empty() ? type_ : type_ + " (" + summary_ + ")";
+    }
+
 private:
+    void note(const std::string& keyword, const std::string& value) const
+    {
+        summary_ += (summary_.empty() ? "" : ", ") + keyword + " " + value;
+    }
+
     const Dictionary& dict_;
     std::string type_;
     mutable std::vector<std::string> read_;
+    mutable std::string summary_;
 };
 
 // FatalError for the first keyword of `dict` that is neither "type" nor

@@ -7,7 +7,7 @@
 // New() looks the sub-dictionary up in its parent (system/sphSchemes), reads
 // `type`, builds the model and rejects any coefficient the model did not
 // read.  An absent sub-dictionary selects the family's default type with
-// its default coefficients; an unknown type is an error with file:line that
+// its default coefficients; a sub-dictionary must name its type; an unknown type is an error with file:line that
 // lists the registered ones and the nearest.  The tables are written out in
 // the family's own .cpp (a static library drops self-registering objects
 // that nothing references).
@@ -50,9 +50,21 @@ public:
         return list;
     }
 
+    // A selected model and what was selected, "type (coefficient value, ...)".
+    struct Selected
+    {
+        std::unique_ptr<Base> model;
+        std::string summary;
+    };
+
     // The model parent.subDict(family) names, or the default type when the
     // parent has no such entry.
     std::unique_ptr<Base> New(const Dictionary& parent, Args... args) const
+    {
+        return select(parent, args...).model;
+    }
+
+    Selected select(const Dictionary& parent, Args... args) const
     {
         if (!parent.found(family_))
         {
@@ -64,14 +76,14 @@ public:
                              "': expected a sub-dictionary " + family_ + " { type " + default_ +
                              "; ... } with type one of (" + joined() + ")");
         const Dictionary& dict = parent.subDict(family_);
-        const std::string type =
-            dict.found("type") ? dict.getWord("type", names()) : default_;
-        return build(dict, type, args...);
+        if (!dict.found("type"))
+            throw FatalError(parent.location(family_) + ": " + family_ +
+                             ": keyword 'type' missing: expected one of (" + joined() + ")");
+        return build(dict, dict.getWord("type", names()), args...);
     }
 
     // The model of the given type with the coefficients of `dict`.
-    std::unique_ptr<Base> build(const Dictionary& dict, const std::string& type,
-                                Args... args) const
+    Selected build(const Dictionary& dict, const std::string& type, Args... args) const
     {
         for (const Type& t : types_)
         {
@@ -80,7 +92,7 @@ public:
             const ModelCoefficients coefficients(dict, type);
             std::unique_ptr<Base> model = t.construct(coefficients, args...);
             rejectUnknownCoefficients(dict, family_ + " type " + type, coefficients.read());
-            return model;
+            return {std::move(model), coefficients.summary()};
         }
         throw FatalError(family_ + ": unknown type '" + type + "': expected one of (" + joined() +
                          ")");

@@ -1,5 +1,6 @@
 #include "dynamics/FreeSurfaceDetector.hpp"
 
+#include "dictionary/ModelTable.hpp"
 #include "dynamics/SphModel.hpp"
 #include "neighbourhood/NeighbourList.hpp"
 #include "particles/ParticleSet.hpp"
@@ -25,13 +26,51 @@ std::size_t DensityThresholdDetector::detect(ParticleSet& p, const NeighbourList
     return fluidOnSurface;
 }
 
-std::unique_ptr<FreeSurfaceDetector> makeFreeSurfaceDetector(const SphModel& model)
+namespace
 {
-    if (model.freeSurfaceDivergence > 0)
-        return std::make_unique<DensityAndDivergenceDetector>(
-            model.freeSurfaceRatio, model.rho0, model.freeSurfaceDivergence, model.kernel,
-            model.mass, model.freeSurfaceGapRatio);
-    return std::make_unique<DensityThresholdDetector>(model.freeSurfaceRatio, model.rho0);
+// beta in (0, 1): 1 would put every particle of a flat surface's second row
+// on the surface too, 0 none at all.
+scalar readDensityRatio(const ModelCoefficients& c)
+{
+    const scalar beta = c.get<double>("densityRatio", 0.99);
+    c.require(beta > 0 && beta < 1, "densityRatio", "a value in (0, 1)", beta);
+    return beta;
+}
+
+const ModelTable<FreeSurfaceDetector, const SphModel&>& detectorTable()
+{
+    static const ModelTable<FreeSurfaceDetector, const SphModel&> table(
+        "freeSurface", "densityThreshold",
+        {{"densityThreshold",
+          [](const ModelCoefficients& c, const SphModel& m) -> std::unique_ptr<FreeSurfaceDetector>
+          { return std::make_unique<DensityThresholdDetector>(readDensityRatio(c), m.rho0); }},
+         {"densityAndDivergence",
+          [](const ModelCoefficients& c, const SphModel& m) -> std::unique_ptr<FreeSurfaceDetector>
+          {
+              const scalar beta = readDensityRatio(c);
+              // div r is dim for a full support, about dim/2 at a flat
+              // surface; Lee et al. (2008) take 1.5 in 2D.
+              const scalar divergence = c.get<double>("positionDivergence", 0.75 * dim);
+              c.require(divergence > 0 && divergence < dim, "positionDivergence",
+                        "a value in (0, " + std::to_string(dim) + ")", divergence);
+              const scalar gap = c.get<double>("gapDensityRatio", 0.0);
+              c.require(gap >= 0 && gap <= beta, "gapDensityRatio",
+                        "a value in [0, densityRatio]", gap);
+              return std::make_unique<DensityAndDivergenceDetector>(beta, m.rho0, divergence,
+                                                                    m.kernel, m.mass, gap);
+          }}});
+    return table;
+}
+} // namespace
+
+std::unique_ptr<FreeSurfaceDetector> FreeSurfaceDetector::New(const Dictionary& sphSchemes,
+                                                              const SphModel& model,
+                                                              std::string* summary)
+{
+    auto selected = detectorTable().select(sphSchemes, model);
+    if (summary)
+        *summary = selected.summary;
+    return std::move(selected.model);
 }
 
 scalar DensityAndDivergenceDetector::positionDivergence(const ParticleSet& p,

@@ -1,7 +1,11 @@
 #pragma once
-// Which particles get the free-surface (Dirichlet, P = 0) condition.  One
-// interface per replaceable strategy: the reference paper's density test, and
-// the density test confirmed by the divergence of position.
+// Which particles get the free-surface (Dirichlet, P = 0) condition: the
+// freeSurface family of system/sphSchemes,
+//   freeSurface { type densityThreshold; densityRatio 0.99; }
+//   freeSurface { type densityAndDivergence; densityRatio 0.99; positionDivergence 1.5;
+//                 gapDensityRatio 0; }
+// the reference paper's density test, and the density test confirmed by the
+// divergence of position.
 #include "core/Types.hpp"
 #include "kernels/SmoothingKernel.hpp"
 
@@ -14,6 +18,7 @@ namespace isph
 
 struct ParticleSet;
 class NeighbourList;
+class Dictionary;
 struct SphModel;
 
 class FreeSurfaceDetector
@@ -23,6 +28,19 @@ public:
     // Sets particles.freeSurface (1 = Dirichlet P = 0) for fluid and wall
     // particles; returns the number of fluid particles on the free surface.
     virtual std::size_t detect(ParticleSet& particles, const NeighbourList& neighbours) const = 0;
+
+    // beta: the density test's ratio (rho* < beta rho0).
+    virtual scalar densityRatio() const = 0;
+
+    // Whether a particle below beta rho0 can stay an unknown (its support
+    // otherwise full): the pressure source then holds its density error at
+    // the value it has at beta rho0.
+    virtual bool keepsSparseInterior() const { return false; }
+
+    // The detector sphSchemes.freeSurface names (densityThreshold when absent).
+    static std::unique_ptr<FreeSurfaceDetector> New(const Dictionary& sphSchemes,
+                                                    const SphModel& model,
+                                                    std::string* summary = nullptr);
 };
 
 // rho* < beta rho0: the particle misses part of its kernel support, so it
@@ -31,10 +49,12 @@ public:
 class DensityThresholdDetector final : public FreeSurfaceDetector
 {
 public:
-    DensityThresholdDetector(scalar beta, scalar rho0) : threshold_(beta * rho0) {}
+    DensityThresholdDetector(scalar beta, scalar rho0) : beta_(beta), threshold_(beta * rho0) {}
     std::size_t detect(ParticleSet& particles, const NeighbourList& neighbours) const override;
+    scalar densityRatio() const override { return beta_; }
 
 private:
+    scalar beta_;
     scalar threshold_;
 };
 
@@ -66,17 +86,20 @@ public:
     DensityAndDivergenceDetector(scalar beta, scalar rho0, scalar divergenceThreshold,
                                  const SmoothingKernel& kernel, scalar mass,
                                  scalar gapDensityRatio = 0)
-        : threshold_(beta * rho0), gapFloor_(gapDensityRatio * rho0),
+        : beta_(beta), threshold_(beta * rho0), gapFloor_(gapDensityRatio * rho0),
           divergenceThreshold_(divergenceThreshold), kernel_(kernel), mass_(mass), rho0_(rho0)
     {
     }
     std::size_t detect(ParticleSet& particles, const NeighbourList& neighbours) const override;
+    scalar densityRatio() const override { return beta_; }
+    bool keepsSparseInterior() const override { return true; }
 
     // div r of particle a over the neighbours within the kernel radius.
     scalar positionDivergence(const ParticleSet& particles, const NeighbourList& neighbours,
                               std::size_t a) const;
 
 private:
+    scalar beta_;
     scalar threshold_;
     scalar gapFloor_;
     scalar divergenceThreshold_;
@@ -84,8 +107,5 @@ private:
     scalar mass_;
     scalar rho0_;
 };
-
-// The detector the model asks for.
-std::unique_ptr<FreeSurfaceDetector> makeFreeSurfaceDetector(const SphModel& model);
 
 } // namespace isph

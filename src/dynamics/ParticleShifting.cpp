@@ -1,5 +1,7 @@
 #include "dynamics/ParticleShifting.hpp"
 
+#include "dictionary/ModelTable.hpp"
+
 #include "dynamics/SphModel.hpp"
 #include "neighbourhood/NeighbourList.hpp"
 #include "particles/ParticleSet.hpp"
@@ -58,6 +60,57 @@ scalar shiftParticles(ParticleSet& p, const NeighbourList& nl, const SphModel& m
     for (std::size_t a = 0; a < n; ++a)
         p.position[a] += shift[a];
     return largest / model.spacing;
+}
+
+namespace
+{
+class NoShifting final : public ParticleShifting
+{
+public:
+    scalar shift(ParticleSet&, const NeighbourList&, const SphModel&,
+                 std::vector<Vector>&) const override
+    {
+        return 0;
+    }
+};
+
+class FickianShifting final : public ParticleShifting
+{
+public:
+    explicit FickianShifting(const ShiftingSettings& s) : settings_(s) {}
+    scalar shift(ParticleSet& p, const NeighbourList& nl, const SphModel& model,
+                 std::vector<Vector>& work) const override
+    {
+        return shiftParticles(p, nl, model, settings_, work);
+    }
+
+private:
+    ShiftingSettings settings_;
+};
+} // namespace
+
+std::unique_ptr<ParticleShifting> ParticleShifting::New(const Dictionary& sphSchemes,
+                                                        std::string* summary)
+{
+    static const ModelTable<ParticleShifting> table(
+        "shifting", "none",
+        {{"none", [](const ModelCoefficients&) -> std::unique_ptr<ParticleShifting>
+          { return std::make_unique<NoShifting>(); }},
+         {"fickian", [](const ModelCoefficients& c) -> std::unique_ptr<ParticleShifting>
+          {
+              ShiftingSettings s;
+              s.coefficient = c.get<double>("coefficient", s.coefficient);
+              c.require(s.coefficient > 0 && s.coefficient < 1, "coefficient",
+                        "a value in (0, 1) (about 0.01-0.1)", s.coefficient);
+              s.maxShift = c.get<double>("maxShift", s.maxShift);
+              c.require(s.maxShift > 0 && s.maxShift <= 1, "maxShift",
+                        "a value in (0, 1] (units of dx)", s.maxShift);
+              return std::make_unique<FickianShifting>(s);
+          }}});
+    auto selected = table.select(sphSchemes);
+    if (summary)
+        *summary = selected.summary;
+    return std::move(selected.model);
 }
 
 } // namespace isph

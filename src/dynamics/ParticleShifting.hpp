@@ -8,9 +8,13 @@
 // surface (a surface particle or a neighbour of one) only the component
 // tangential to the surface is kept, n = grad C / |grad C|, so that the
 // surface is not smeared outwards.  Each shift is capped at maxShift dx.
-// Off unless system/sphSchemes switches it on.
+// The shifting family of system/sphSchemes:
+//   shifting { type none; }
+//   shifting { type fickian; coefficient 0.05; maxShift 0.2; }
 #include "core/Types.hpp"
 
+#include <memory>
+#include <string>
 #include <vector>
 
 namespace isph
@@ -18,11 +22,11 @@ namespace isph
 
 struct ParticleSet;
 class NeighbourList;
+class Dictionary;
 struct SphModel;
 
 struct ShiftingSettings
 {
-    bool enabled = false;
     scalar coefficient = 0.05; // A
     scalar maxShift = 0.2;     // cap, in units of dx
 };
@@ -31,5 +35,19 @@ struct ShiftingSettings
 scalar shiftParticles(ParticleSet& particles, const NeighbourList& neighbours,
                       const SphModel& model, const ShiftingSettings& settings,
                       std::vector<Vector>& work);
+
+class ParticleShifting
+{
+public:
+    virtual ~ParticleShifting() = default;
+    // Shifts the fluid particles (work is scratch space); returns the
+    // largest shift in units of dx.
+    virtual scalar shift(ParticleSet& particles, const NeighbourList& neighbours,
+                         const SphModel& model, std::vector<Vector>& work) const = 0;
+
+    // The shifting sphSchemes.shifting names (none when absent).
+    static std::unique_ptr<ParticleShifting> New(const Dictionary& sphSchemes,
+                                                 std::string* summary = nullptr);
+};
 
 } // namespace isph

@@ -39,7 +39,8 @@ void updateNeighbours(SolverFields& f, const SphModel& model)
     f.wallPressure.update(f.particles);
 }
 
-void predict(SolverFields& f, const SphModel& model, scalar nu, scalar dt, StepReport& report)
+void predict(SolverFields& f, const SphModel& model, const SphSchemes& schemes, scalar nu,
+             scalar dt, StepReport& report)
 {
     ScopedTimer timer(f.times.sweeps);
     ParticleSet& p = f.particles;
@@ -49,7 +50,7 @@ void predict(SolverFields& f, const SphModel& model, scalar nu, scalar dt, StepR
     f.acceleration.assign(n, Vector::Zero());
     if (nu > 0)
     {
-        addViscousAcceleration(p, f.neighbours, model, nu, f.acceleration);
+        addViscousAcceleration(p, f.neighbours, model, nu, f.acceleration, schemes.wallShear);
     }
     scalar maxMove2 = 0;
 #pragma omp parallel for schedule(static) reduction(max : maxMove2)
@@ -77,20 +78,20 @@ void predict(SolverFields& f, const SphModel& model, scalar nu, scalar dt, StepR
     }
 }
 
-void solvePressure(SolverFields& f, const SphModel& model, const FreeSurfaceDetector& surface,
+void solvePressure(SolverFields& f, const SphModel& model, const SphSchemes& schemes,
                    PressureSolver& solver, scalar dt, StepReport& report)
 {
     ParticleSet& p = f.particles;
     double sweepStart = omp_get_wtime();
     computeSummationDensity(p, f.neighbours, model);
-    report.freeSurfaceParticles = surface.detect(p, f.neighbours);
+    report.freeSurfaceParticles = schemes.freeSurface->detect(p, f.neighbours);
 
     // Over the interior fluid at or above beta rho0: below it, a particle the
     // surface detector kept interior misses part of its support (see
     // DensityAndDivergenceDetector); its deficit is not a density error.
     scalar deviation = 0;
     const std::size_t n = p.size();
-    const scalar floor = model.freeSurfaceRatio * model.rho0;
+    const scalar floor = schemes.freeSurface->densityRatio() * model.rho0;
 #pragma omp parallel for schedule(static) reduction(max : deviation)
     for (std::size_t a = 0; a < n; ++a)
     {
@@ -102,7 +103,8 @@ void solvePressure(SolverFields& f, const SphModel& model, const FreeSurfaceDete
 
     {
         ScopedTimer timer(f.times.assembly);
-        f.poisson.assemble(p, f.neighbours, model, dt);
+        schemes.pressureSource->compute(p, f.neighbours, model, dt, f.source);
+        f.poisson.assemble(p, f.neighbours, {model.kernel, model.mass, model.eta2()}, f.source);
     }
     report.unknowns = f.poisson.unknowns();
     report.pinnedUnknowns = f.poisson.pinnedUnknowns();
@@ -114,19 +116,17 @@ void solvePressure(SolverFields& f, const SphModel& model, const FreeSurfaceDete
     {
         ScopedTimer timer(f.times.sweeps);
         f.poisson.distribute(p);
-        if (model.dryWallExtrapolation)
-            f.wallPressure.extrapolateToDryWalls(p, f.neighbours, model);
-        f.wallPressure.extrapolateToDummies(p, model);
+        schemes.wallPressure->apply(p, f.neighbours, model, f.wallPressure);
     }
 }
 
-void correct(SolverFields& f, const SphModel& model, scalar dt, StepReport& report)
+void correct(SolverFields& f, const SphModel& model, const SphSchemes& schemes, scalar dt,
+             StepReport& report)
 {
     ScopedTimer timer(f.times.sweeps);
     ParticleSet& p = f.particles;
     computePressureGradient(p, f.neighbours, model, f.acceleration);
-    if (model.correctedSurfaceGradient)
-        correctSurfacePressureGradient(p, f.neighbours, model, f.acceleration);
+    schemes.surfacePressureGradient->apply(p, f.neighbours, model, f.acceleration);
     const std::size_t n = p.size();
     scalar maxSpeed2 = 0;
     scalar maxAcc2 = 0;
@@ -142,10 +142,8 @@ void correct(SolverFields& f, const SphModel& model, scalar dt, StepReport& repo
     }
     report.maxSpeed = std::sqrt(maxSpeed2);
     report.maxAcceleration = std::sqrt(maxAcc2) / dt;
-    if (model.wallCollision.enabled)
-        report.wallContacts = separateFromWalls(p, f.neighbours, model, f.acceleration);
-    if (model.shifting.enabled)
-        report.maxShift = shiftParticles(p, f.neighbours, model, model.shifting, f.acceleration);
+    report.wallContacts = schemes.wallCollision->separate(p, f.neighbours, model, f.acceleration);
+    report.maxShift = schemes.shifting->shift(p, f.neighbours, model, f.acceleration);
 }
 
 std::size_t removeEscapedParticles(SolverFields& f, const DomainBounds& domain)

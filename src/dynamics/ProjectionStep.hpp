@@ -2,16 +2,18 @@
 // The pieces of one time step of the two-step projection (Shao & Gotoh):
 //
 //   predict:       u* = u + (g + nu lap u) dt,   r* = r + u* dt
-//   solvePressure: rho* by summation at r*, free surface where rho* < beta rho0,
-//                  sum_b c_ab (P_a - P_b) = (rho* - rho0)/(rho0 dt^2),
-//                  dummy particles from their wall particle
-//   correct:       u = u* - grad(P)/rho* dt,   r = r_old + (u_old + u) dt / 2
+//   solvePressure: rho* by summation at r*, the free surface (schemes.freeSurface),
+//                  sum_b c_ab (P_a - P_b) = s_a (schemes.pressureSource),
+//                  wall and dummy particles (schemes.wallPressure)
+//   correct:       u = u* - grad(P)/rho* dt,   r = r_old + (u_old + u) dt / 2,
+//                  then schemes.wallCollision and schemes.shifting
 //
 // Each piece is a short function over the solver's fields; none touches a file.
-#include "case/SolverSettings.hpp"
-#include "dynamics/FreeSurfaceDetector.hpp"
+#include "dynamics/SphModel.hpp"
+#include "dynamics/SphSchemes.hpp"
 #include "dynamics/WallPressure.hpp"
 #include "neighbourhood/NeighbourList.hpp"
+#include "particles/DomainBounds.hpp"
 #include "particles/ParticleSet.hpp"
 #include "pressure/PressurePoissonEquation.hpp"
 #include "pressure/PressureSolver.hpp"
@@ -38,6 +40,7 @@ struct SolverFields
     std::vector<Vector> oldPosition;
     std::vector<Vector> oldVelocity;
     std::vector<Vector> acceleration; // viscous acceleration, then grad(P)/rho
+    std::vector<scalar> source;       // the Poisson equation's source, per particle
     NeighbourList neighbours;
     WallPressure wallPressure;
     PressurePoissonEquation poisson;
@@ -57,20 +60,22 @@ struct StepReport
     scalar maxDensityRate = 0;      // max |D rho/Dt| / rho0 after the correction (if asked for)
     std::size_t pinnedUnknowns = 0; // in floating groups, set to P = 0
     bool neighboursRebuilt = false;
-    scalar maxShift = 0;          // largest particle shift, in dx (shifting on)
-    std::size_t wallContacts = 0; // fluid particles moved off a wall (wallCollision on)
+    scalar maxShift = 0;          // largest particle shift, in dx
+    std::size_t wallContacts = 0; // fluid particles moved off a wall
 };
 
 // Sorts the particles by cell and builds the pair lists at r_t, with a skin
 // that keeps them valid at r* as well.
 void updateNeighbours(SolverFields& f, const SphModel& model);
 
-void predict(SolverFields& f, const SphModel& model, scalar nu, scalar dt, StepReport& report);
+void predict(SolverFields& f, const SphModel& model, const SphSchemes& schemes, scalar nu,
+             scalar dt, StepReport& report);
 
-void solvePressure(SolverFields& f, const SphModel& model, const FreeSurfaceDetector& surface,
+void solvePressure(SolverFields& f, const SphModel& model, const SphSchemes& schemes,
                    PressureSolver& solver, scalar dt, StepReport& report);
 
-void correct(SolverFields& f, const SphModel& model, scalar dt, StepReport& report);
+void correct(SolverFields& f, const SphModel& model, const SphSchemes& schemes, scalar dt,
+             StepReport& report);
 
 // Removes fluid particles outside the domain; returns how many.
 std::size_t removeEscapedParticles(SolverFields& f, const DomainBounds& domain);

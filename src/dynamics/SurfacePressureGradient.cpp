@@ -1,5 +1,7 @@
 #include "dynamics/SurfacePressureGradient.hpp"
 
+#include "dictionary/ModelTable.hpp"
+
 #include "dynamics/SphModel.hpp"
 #include "neighbourhood/NeighbourList.hpp"
 #include "particles/ParticleSet.hpp"
@@ -49,6 +51,43 @@ void correctSurfacePressureGradient(const ParticleSet& p, const NeighbourList& n
         // and dividing by it would push the surface layer up at 1.3 g.
         grad[a] = sum / model.rho0;
     }
+}
+
+namespace
+{
+class SymmetricSurfaceGradient final : public SurfacePressureGradient
+{
+public:
+    void apply(const ParticleSet&, const NeighbourList&, const SphModel&,
+               std::vector<Vector>&) const override
+    {
+    }
+};
+
+class CorrectedSurfaceGradient final : public SurfacePressureGradient
+{
+public:
+    void apply(const ParticleSet& p, const NeighbourList& nl, const SphModel& model,
+               std::vector<Vector>& gradPOverRho) const override
+    {
+        correctSurfacePressureGradient(p, nl, model, gradPOverRho);
+    }
+};
+} // namespace
+
+std::unique_ptr<SurfacePressureGradient> SurfacePressureGradient::New(const Dictionary& sphSchemes,
+                                                                      std::string* summary)
+{
+    static const ModelTable<SurfacePressureGradient> table(
+        "surfacePressureGradient", "symmetric",
+        {{"symmetric", [](const ModelCoefficients&) -> std::unique_ptr<SurfacePressureGradient>
+          { return std::make_unique<SymmetricSurfaceGradient>(); }},
+         {"corrected", [](const ModelCoefficients&) -> std::unique_ptr<SurfacePressureGradient>
+          { return std::make_unique<CorrectedSurfaceGradient>(); }}});
+    auto selected = table.select(sphSchemes);
+    if (summary)
+        *summary = selected.summary;
+    return std::move(selected.model);
 }
 
 } // namespace isph

@@ -1,4 +1,10 @@
 #pragma once
+// The surfacePressureGradient family of system/sphSchemes:
+//   surfacePressureGradient { type symmetric; }   the reference paper's
+//     symmetric form on every particle (PressureGradient);
+//   surfacePressureGradient { type corrected; }   the form below on the
+//     free-surface particles.
+//
 // grad(P)/rho for the free-surface (Dirichlet, P = 0) fluid particles with the
 // kernel-gradient-corrected difference form
 //
@@ -27,6 +33,8 @@
 // 14% (docs/stability.md).
 #include "core/Types.hpp"
 
+#include <memory>
+#include <string>
 #include <vector>
 
 namespace isph
@@ -34,6 +42,7 @@ namespace isph
 
 struct ParticleSet;
 class NeighbourList;
+class Dictionary;
 struct SphModel;
 
 // Overwrites gradPOverRho[a] of the fluid particles flagged freeSurface; the
@@ -41,5 +50,19 @@ struct SphModel;
 // for L_a (a lone splash) keeps the uncorrected difference form.
 void correctSurfacePressureGradient(const ParticleSet& particles, const NeighbourList& neighbours,
                                     const SphModel& model, std::vector<Vector>& gradPOverRho);
+
+class SurfacePressureGradient
+{
+public:
+    virtual ~SurfacePressureGradient() = default;
+    // Replaces gradPOverRho (the symmetric form, on entry) where the model
+    // treats the surface otherwise.
+    virtual void apply(const ParticleSet& particles, const NeighbourList& neighbours,
+                       const SphModel& model, std::vector<Vector>& gradPOverRho) const = 0;
+
+    // The treatment sphSchemes.surfacePressureGradient names (symmetric when absent).
+    static std::unique_ptr<SurfacePressureGradient> New(const Dictionary& sphSchemes,
+                                                        std::string* summary = nullptr);
+};
 
 } // namespace isph

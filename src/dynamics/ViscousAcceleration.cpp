@@ -1,5 +1,6 @@
 #include "dynamics/ViscousAcceleration.hpp"
 
+#include "dictionary/ModelTable.hpp"
 #include "dynamics/SphModel.hpp"
 #include "neighbourhood/NeighbourList.hpp"
 #include "particles/ParticleSet.hpp"
@@ -7,15 +8,29 @@
 namespace isph
 {
 
+WallShear readWallShear(const Dictionary& sphSchemes, std::string* summary)
+{
+    static const ModelTable<WallShear> table(
+        "wallShear", "noSlip",
+        {{"noSlip", [](const ModelCoefficients&)
+          { return std::make_unique<WallShear>(WallShear::noSlip); }},
+         {"slip", [](const ModelCoefficients&)
+          { return std::make_unique<WallShear>(WallShear::slip); }}});
+    auto selected = table.select(sphSchemes);
+    if (summary)
+        *summary = selected.summary;
+    return *selected.model;
+}
+
 void addViscousAcceleration(const ParticleSet& p, const NeighbourList& nl, const SphModel& model,
-                            scalar nu, std::vector<Vector>& acceleration)
+                            scalar nu, std::vector<Vector>& acceleration, WallShear wallShear)
 {
     const std::size_t n = p.size();
     const scalar r2max = model.kernel.radius() * model.kernel.radius();
     const scalar eta2 = model.eta2();
     // mu_a + mu_b = nu (rho_a + rho_b): the factor reduces to 4 m nu / (rho_a + rho_b).
     const scalar c = 4 * model.mass * nu;
-    const bool noSlip = model.noSlipWalls;
+    const bool noSlip = wallShear == WallShear::noSlip;
 #pragma omp parallel for schedule(dynamic, 128)
     for (std::size_t a = 0; a < n; ++a)
     {

@@ -1,5 +1,7 @@
 #include "dynamics/WallCollision.hpp"
 
+#include "dictionary/ModelTable.hpp"
+
 #include "dynamics/SphModel.hpp"
 #include "neighbourhood/NeighbourList.hpp"
 #include "particles/ParticleSet.hpp"
@@ -10,10 +12,10 @@ namespace isph
 {
 
 std::size_t separateFromWalls(ParticleSet& p, const NeighbourList& nl, const SphModel& model,
-                              std::vector<Vector>& push)
+                              scalar minDistance, std::vector<Vector>& push)
 {
     const std::size_t n = p.size();
-    const scalar dmin = model.wallCollision.minDistance * model.spacing;
+    const scalar dmin = minDistance * model.spacing;
     push.assign(n, Vector::Zero());
     std::size_t moved = 0;
 #pragma omp parallel for schedule(dynamic, 128) reduction(+ : moved)
@@ -48,6 +50,55 @@ std::size_t separateFromWalls(ParticleSet& p, const NeighbourList& nl, const Sph
     for (std::size_t a = 0; a < n; ++a)
         p.position[a] += push[a];
     return moved;
+}
+
+namespace
+{
+class NoWallCollision final : public WallCollision
+{
+public:
+    std::size_t separate(ParticleSet&, const NeighbourList&, const SphModel&,
+                         std::vector<Vector>&) const override
+    {
+        return 0;
+    }
+};
+
+class MinimumDistanceCollision final : public WallCollision
+{
+public:
+    explicit MinimumDistanceCollision(scalar minDistance) : minDistance_(minDistance) {}
+    std::size_t separate(ParticleSet& p, const NeighbourList& nl, const SphModel& model,
+                         std::vector<Vector>& work) const override
+    {
+        return separateFromWalls(p, nl, model, minDistance_, work);
+    }
+
+private:
+    scalar minDistance_;
+};
+} // namespace
+
+std::unique_ptr<WallCollision> WallCollision::New(const Dictionary& sphSchemes,
+                                                  std::string* summary)
+{
+    static const ModelTable<WallCollision> table(
+        "wallCollision", "none",
+        {{"none", [](const ModelCoefficients&) -> std::unique_ptr<WallCollision>
+          { return std::make_unique<NoWallCollision>(); }},
+         {"minimumDistance", [](const ModelCoefficients& c) -> std::unique_ptr<WallCollision>
+          {
+              const scalar d = c.get<double>("minDistance", 0.75);
+              c.require(d > 0.5 && d < 1, "minDistance",
+                        "a value in (0.5, 1) (units of dx; wall particles sit dx/2 behind the "
+                        "wall line)",
+                        d);
+              return std::make_unique<MinimumDistanceCollision>(d);
+          }}});
+    auto selected = table.select(sphSchemes);
+    if (summary)
+        *summary = selected.summary;
+    return std::move(selected.model);
 }
 
 } // namespace isph

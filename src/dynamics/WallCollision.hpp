@@ -10,9 +10,13 @@
 // contact, as in MPS' collision model).  Wall particles sit dx/2 behind the
 // wall line, dx apart: minDistance >= sqrt(0.5) (0.71) keeps fluid on the
 // fluid side of the line also between two wall particles; the default 0.75.
-// Off unless system/sphSchemes switches it on.
+// The wallCollision family of system/sphSchemes:
+//   wallCollision { type none; }
+//   wallCollision { type minimumDistance; minDistance 0.75; }
 #include "core/Types.hpp"
 
+#include <memory>
+#include <string>
 #include <vector>
 
 namespace isph
@@ -20,16 +24,25 @@ namespace isph
 
 struct ParticleSet;
 class NeighbourList;
+class Dictionary;
 struct SphModel;
 
-struct WallCollisionSettings
-{
-    bool enabled = false;
-    scalar minDistance = 0.75; // in units of dx
-};
-
-// Returns how many fluid particles were moved.
+// minDistance in units of dx; returns how many fluid particles were moved.
 std::size_t separateFromWalls(ParticleSet& particles, const NeighbourList& neighbours,
-                              const SphModel& model, std::vector<Vector>& work);
+                              const SphModel& model, scalar minDistance,
+                              std::vector<Vector>& work);
+
+class WallCollision
+{
+public:
+    virtual ~WallCollision() = default;
+    // Returns how many fluid particles were moved (work is scratch space).
+    virtual std::size_t separate(ParticleSet& particles, const NeighbourList& neighbours,
+                                 const SphModel& model, std::vector<Vector>& work) const = 0;
+
+    // The treatment sphSchemes.wallCollision names (none when absent).
+    static std::unique_ptr<WallCollision> New(const Dictionary& sphSchemes,
+                                              std::string* summary = nullptr);
+};
 
 } // namespace isph

@@ -1,6 +1,7 @@
 #include "dynamics/WallPressure.hpp"
 
 #include "core/FatalError.hpp"
+#include "dictionary/ModelTable.hpp"
 #include "dynamics/SphModel.hpp"
 #include "neighbourhood/NeighbourList.hpp"
 #include "particles/ParticleSet.hpp"
@@ -76,6 +77,33 @@ void WallPressure::extrapolateToDummies(ParticleSet& p, const SphModel& model) c
         const scalar hydrostatic = model.rho0 * model.g.dot(p.position[d] - p.position[wi]);
         p.pressure[d] = std::max<scalar>(0, p.pressure[wi] + hydrostatic);
     }
+}
+
+namespace
+{
+class WallParticlePressure final : public WallPressureTreatment
+{
+public:
+    void apply(ParticleSet& p, const NeighbourList& nl, const SphModel& model,
+               const WallPressure& walls) const override
+    {
+        walls.extrapolateToDryWalls(p, nl, model);
+        walls.extrapolateToDummies(p, model);
+    }
+};
+} // namespace
+
+std::unique_ptr<WallPressureTreatment> WallPressureTreatment::New(const Dictionary& sphSchemes,
+                                                                  std::string* summary)
+{
+    static const ModelTable<WallPressureTreatment> table(
+        "wallPressure", "wallParticles",
+        {{"wallParticles", [](const ModelCoefficients&) -> std::unique_ptr<WallPressureTreatment>
+          { return std::make_unique<WallParticlePressure>(); }}});
+    auto selected = table.select(sphSchemes);
+    if (summary)
+        *summary = selected.summary;
+    return std::move(selected.model);
 }
 
 } // namespace isph

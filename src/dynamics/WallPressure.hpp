@@ -10,6 +10,8 @@
 // surface gradient can leave both out (SurfacePressureGradient.hpp); the
 // surface detector clears it again at the next step.
 #include <cstdint>
+#include <memory>
+#include <string>
 #include <vector>
 
 namespace isph
@@ -18,6 +20,7 @@ namespace isph
 struct ParticleSet;
 struct SphModel;
 class NeighbourList;
+class Dictionary;
 
 class WallPressure
 {
@@ -38,6 +41,23 @@ public:
 
 private:
     std::vector<std::int64_t> indexOfId_;
+};
+
+// The wallPressure family of system/sphSchemes: how the wall and dummy
+// particles get their pressure after the solve.
+//   wallPressure { type wallParticles; }  the reference paper's: wall
+//     particles are unknowns of the Poisson equation, dry ones take the
+//     extrapolated pressure above, dummy particles their wall particle's.
+class WallPressureTreatment
+{
+public:
+    virtual ~WallPressureTreatment() = default;
+    virtual void apply(ParticleSet& particles, const NeighbourList& neighbours,
+                       const SphModel& model, const WallPressure& walls) const = 0;
+
+    // The treatment sphSchemes.wallPressure names (wallParticles when absent).
+    static std::unique_ptr<WallPressureTreatment> New(const Dictionary& sphSchemes,
+                                                      std::string* summary = nullptr);
 };
 
 } // namespace isph

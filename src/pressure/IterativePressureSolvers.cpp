@@ -95,9 +95,45 @@ constexpr int both = Eigen::Lower | Eigen::Upper;
 
 std::unique_ptr<PressureSolver> makeSuiteSparseSolver(const PressureSolverControls& controls);
 
+const std::vector<PressureSolver::Type>& PressureSolver::types()
+{
+    static const std::vector<Type> list = []
+    {
+        std::vector<std::string> pcg{"DIC"}; // ours, with every preconditioner of Preconditioner::New
+        for (const std::string& n : Preconditioner::names())
+            if (n != "DIC")
+                pcg.push_back(n);
+        return std::vector<Type>{{"PCG", pcg},
+                                 {"EigenPCG", {"incompleteCholesky", "diagonal", "none"}},
+                                 {"PBiCGStab", {"DILU", "diagonal", "none"}},
+                                 {"CHOLMOD", {"none"}},
+                                 {"UMFPACK", {"none"}}};
+    }();
+    return list;
+}
+
 std::unique_ptr<PressureSolver> PressureSolver::New(const PressureSolverControls& c)
 {
+    const auto type = std::find_if(types().begin(), types().end(),
+                                   [&](const Type& t) { return t.name == c.solver; });
+    if (type == types().end())
+    {
+        std::string names;
+        for (const Type& t : types())
+            names += (names.empty() ? "" : " ") + t.name;
+        throw FatalError("unknown pressure solver '" + c.solver + "': expected one of (" + names +
+                         ")");
+    }
     const std::string& pre = c.preconditioner;
+    if (std::find(type->preconditioners.begin(), type->preconditioners.end(), pre) ==
+        type->preconditioners.end())
+    {
+        std::string names;
+        for (const std::string& n : type->preconditioners)
+            names += (names.empty() ? "" : " ") + n;
+        throw FatalError("solver " + c.solver + ": preconditioner '" + pre +
+                         "' does not go with it; " + c.solver + " takes (" + names + ")");
+    }
     if (c.solver == "PCG")
         return std::make_unique<ConjugateGradient>(c, Preconditioner::New(pre));
     if (c.solver == "EigenPCG")
@@ -111,12 +147,9 @@ std::unique_ptr<PressureSolver> PressureSolver::New(const PressureSolverControls
             return std::make_unique<KrylovSolver<
                 Eigen::ConjugateGradient<Full, both, Eigen::DiagonalPreconditioner<scalar>>>>(
                 c, "diagonalEigenPCG", true);
-        if (pre == "none")
-            return std::make_unique<
-                KrylovSolver<Eigen::ConjugateGradient<Full, both, Eigen::IdentityPreconditioner>>>(
-                c, "EigenPCG", true);
-        throw FatalError("solver EigenPCG: unknown preconditioner '" + pre +
-                         "': expected one of (incompleteCholesky diagonal none)");
+        return std::make_unique<
+            KrylovSolver<Eigen::ConjugateGradient<Full, both, Eigen::IdentityPreconditioner>>>(
+            c, "EigenPCG", true);
     }
     if (c.solver == "PBiCGStab")
     {
@@ -128,19 +161,11 @@ std::unique_ptr<PressureSolver> PressureSolver::New(const PressureSolverControls
             return std::make_unique<
                 KrylovSolver<Eigen::BiCGSTAB<Full, Eigen::DiagonalPreconditioner<scalar>>>>(
                 c, "diagonalPBiCGStab", false);
-        if (pre == "none")
-            return std::make_unique<
-                KrylovSolver<Eigen::BiCGSTAB<Full, Eigen::IdentityPreconditioner>>>(c, "PBiCGStab",
-                                                                                    false);
-        throw FatalError("solver PBiCGStab: unknown preconditioner '" + pre +
-                         "': expected one of (DILU diagonal none)");
+        return std::make_unique<
+            KrylovSolver<Eigen::BiCGSTAB<Full, Eigen::IdentityPreconditioner>>>(c, "PBiCGStab",
+                                                                                false);
     }
-    if (c.solver == "CHOLMOD" || c.solver == "UMFPACK")
-    {
-        return makeSuiteSparseSolver(c);
-    }
-    throw FatalError("unknown pressure solver '" + c.solver +
-                     "': expected one of (PCG EigenPCG PBiCGStab CHOLMOD UMFPACK)");
+    return makeSuiteSparseSolver(c);
 }
 
 } // namespace isph

@@ -1,6 +1,5 @@
 #include "pressure/PressurePoissonEquation.hpp"
 
-#include "dynamics/SphModel.hpp"
 #include "neighbourhood/NeighbourList.hpp"
 #include "particles/ParticleSet.hpp"
 
@@ -11,7 +10,8 @@ namespace isph
 {
 
 void PressurePoissonEquation::assemble(const ParticleSet& p, const NeighbourList& nl,
-                                       const SphModel& model, scalar dt)
+                                       const LaplacianCoefficients& laplacian,
+                                       const std::vector<scalar>& sourceOf)
 {
     const std::size_t n = p.size();
     const auto dummy = static_cast<std::uint8_t>(ParticleType::dummy);
@@ -27,8 +27,10 @@ void PressurePoissonEquation::assemble(const ParticleSet& p, const NeighbourList
         }
     }
     const std::size_t m = particleOf_.size();
-    const scalar r2max = model.kernel.radius() * model.kernel.radius();
-    const scalar eta2 = model.eta2();
+    const SmoothingKernel& kernel = laplacian.kernel;
+    const scalar mass = laplacian.mass;
+    const scalar r2max = kernel.radius() * kernel.radius();
+    const scalar eta2 = laplacian.eta2;
 
     // Pass 1: entries per row (diagonal + unknown neighbours within the radius).
     A_.resize(static_cast<Eigen::Index>(m), static_cast<Eigen::Index>(m));
@@ -56,8 +58,6 @@ void PressurePoissonEquation::assemble(const ParticleSet& p, const NeighbourList
     // Pass 2: coefficients, source and initial guess.
     b_.resize(static_cast<Eigen::Index>(m));
     x_.resize(static_cast<Eigen::Index>(m));
-    const scalar sourceScale = 1 / (model.rho0 * dt * dt);
-    const bool useDivergence = model.divergenceSource;
     std::vector<std::uint8_t> touchesSurface(m, 0);
 #pragma omp parallel for schedule(static)
     for (std::size_t k = 0; k < m; ++k)
@@ -66,7 +66,6 @@ void PressurePoissonEquation::assemble(const ParticleSet& p, const NeighbourList
         int pos = outer[k];
         int diagonalPos = -1;
         scalar diagonal = 0;
-        scalar divergence = 0; // rho_a div(u*)_a = sum_b m (u*_b - u*_a).grad W_ab
         for (const std::int32_t* it = nl.begin(a); it != nl.end(a); ++it)
         {
             const auto b = static_cast<std::size_t>(*it);
@@ -78,14 +77,9 @@ void PressurePoissonEquation::assemble(const ParticleSet& p, const NeighbourList
                 continue;
             const scalar r = std::sqrt(r2);
             const scalar rhoSum = p.density[a] + p.density[b];
-            const scalar dWdr = model.kernel.dWdr(r);
-            const scalar c = -8 * model.mass / (rhoSum * rhoSum) * dWdr * r / (r2 + eta2);
+            const scalar dWdr = kernel.dWdr(r);
+            const scalar c = -8 * mass / (rhoSum * rhoSum) * dWdr * r / (r2 + eta2);
             diagonal += c;
-            if (useDivergence && r > 0)
-            {
-                const Vector ub = isFluid(p.type[b]) ? p.velocity[b] : Vector::Zero();
-                divergence += model.mass * (ub - p.velocity[a]).dot(rab) * dWdr / r;
-            }
             const std::int32_t col = unknownOf_[b];
             if (col < 0)
             {
@@ -109,20 +103,7 @@ void PressurePoissonEquation::assemble(const ParticleSet& p, const NeighbourList
         // pressure: pin it to P = 0 rather than leave a zero row.
         const bool isolated = !(diagonal > 0);
         value[diagonalPos] = isolated ? 1 : diagonal;
-        scalar densityError = p.density[a] - model.rho0;
-        if (model.compressionOnlySurfaceSource && touchesSurface[k] && densityError < 0)
-            densityError = 0; // a truncated support, not expansion (see SphModel)
-        // Kept interior by the divergence test although below beta rho0: a
-        // gap in a disordered support, not expansion; its full deficit as a
-        // source would pull the particles into it within one step.  The
-        // source is held at the value it has at beta rho0, so that it does
-        // not jump when a particle's density crosses beta rho0.
-        if (model.freeSurfaceDivergence > 0)
-            densityError = std::max(densityError, (model.freeSurfaceRatio - 1) * model.rho0);
-        b_[static_cast<Eigen::Index>(k)] =
-            isolated ? 0
-                     : model.densitySourceWeight * densityError * sourceScale -
-                           (useDivergence ? divergence / (p.density[a] * dt) : 0);
+        b_[static_cast<Eigen::Index>(k)] = isolated ? 0 : sourceOf[a];
         x_[static_cast<Eigen::Index>(k)] = p.pressure[a];
         if (isolated)
             touchesSurface[k] = 1;

@@ -1,16 +1,18 @@
 #pragma once
 // The pressure Poisson equation of the projection (the reference paper's
 // eq. 9 with the Laplacian of its eq. 13):
-//   sum_b c_ab (P_a - P_b) = (rho*_a - rho0) / (rho0 dt^2),
+//   sum_b c_ab (P_a - P_b) = s_a,
 //   c_ab = -8 m / (rho_a + rho_b)^2 * r_ab.grad W_ab / (r_ab^2 + eta^2)  (> 0),
 // i.e. minus the paper's equation, so that the matrix is symmetric positive
-// definite.  Unknowns: fluid and wall particles not on the free surface.
+// definite; the source s_a (the paper's (rho*_a - rho0) / (rho0 dt^2), or
+// another) is the caller's (dynamics/PressureSource).  Unknowns: fluid and wall particles not on the free surface.
 // Free-surface neighbours enter with P = 0 (Dirichlet).  Dummy particles are
 // left out of the Laplacian: their pressure is slaved to their wall particle
 // after the solve, so leaving them out keeps the matrix symmetric (a dummy
 // term would couple row a to the wall particle's column without the
 // transposed entry) and makes the wall layer's equation a zero-flux one
 // through the dummy side.
+#include "kernels/SmoothingKernel.hpp"
 #include "pressure/PressureSolver.hpp"
 
 #include <cstdint>
@@ -21,7 +23,14 @@ namespace isph
 
 struct ParticleSet;
 class NeighbourList;
-struct SphModel;
+
+// What the Laplacian's coefficients c_ab need.
+struct LaplacianCoefficients
+{
+    SmoothingKernel kernel;
+    scalar mass; // particle mass
+    scalar eta2; // regularisation of 1/r^2
+};
 
 class PressurePoissonEquation
 {
@@ -29,9 +38,10 @@ public:
     // Assembles A and b directly in compressed rows (a count pass, then a
     // fill pass; columns come out sorted because neighbour lists are built
     // from cell-sorted particles).  The initial guess is the particles'
-    // current pressure (the previous step's solution).
+    // current pressure (the previous step's solution).  sourceOf[a] is s_a
+    // of particle a (read for the unknowns only).
     void assemble(const ParticleSet& particles, const NeighbourList& neighbours,
-                  const SphModel& model, scalar dt);
+                  const LaplacianCoefficients& laplacian, const std::vector<scalar>& sourceOf);
 
     std::size_t unknowns() const { return particleOf_.size(); }
     const SparseMatrix& matrix() const { return A_; }

@@ -8,6 +8,7 @@
 
 #include <memory>
 #include <string>
+#include <vector>
 
 namespace isph
 {
@@ -21,7 +22,7 @@ using ScalarField = Eigen::Matrix<scalar, Eigen::Dynamic, 1>;
 struct PressureSolverControls
 {
     std::string solver = "PCG";         // PCG | EigenPCG | PBiCGStab | CHOLMOD | UMFPACK
-    std::string preconditioner = "DIC"; // see SolverSettings.cpp for what each solver takes
+    std::string preconditioner = "DIC"; // one of the solver's (PressureSolver::types())
     scalar tolerance = 1e-8;            // absolute bound on the normalised residual
     scalar relTol = 0;                  // bound relative to the initial residual
     int maxIter = 1000;
@@ -36,6 +37,8 @@ struct SolverPerformance
     bool converged = false;
     std::string message; // why it failed, when it did
 };
+
+class Dictionary;
 
 class PressureSolver
 {
@@ -52,9 +55,24 @@ public:
     // Whether the back end needs A symmetric (CG, CHOLMOD).
     virtual bool requiresSymmetric() const = 0;
 
-    // Builds the back end the controls name; FatalError for an unknown name.
+    // Builds the back end the controls name; FatalError for an unknown name
+    // or a preconditioner the solver does not take.
     static std::unique_ptr<PressureSolver> New(const PressureSolverControls& controls);
+
+    // The registered solvers, each with the preconditioners it takes (the
+    // first is its default): the one place that pairs them.
+    struct Type
+    {
+        std::string name;
+        std::vector<std::string> preconditioners;
+    };
+    static const std::vector<Type>& types();
 };
+
+// system/sphSolution's p { solver; preconditioner; tolerance; relTol;
+// maxIter; }: an unknown keyword, solver or pairing is an error with the
+// file and line.
+PressureSolverControls readPressureSolverControls(const Dictionary& p);
 
 // |b - A x| / |b|, or |A x| when b = 0.
 scalar normalisedResidual(const SparseMatrix& A, const ScalarField& b, const ScalarField& x);

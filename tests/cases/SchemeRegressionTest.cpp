@@ -13,9 +13,10 @@
 // case's length scale.  Round-off is far below it: the same code on two
 // threads instead of one (sums in another order) differs from the reference
 // by at most 5e-9 dx and 2e-7 rho g L (the dam break).  A change of the
-// discretisation is far above it (measured with the shifting coefficient
-// 0.05 -> 0.0505 and with the free-surface ratio 0.99 -> 0.991, the numbers
-// are printed by SchemeRegression.*IsSensitive below).
+// discretisation is far above it: a coefficient moved by 1% (the dam
+// break's shifting coefficient 0.05 -> 0.0505, the tank's source weight
+// 0.05 -> 0.0505) moves positions by 6e-5 dx and pressures by 4-5e-5 rho g L
+// (the *IsSensitive* tests below assert more than 1e-5).
 #include "CaseRunner.hpp"
 
 #include "case/TimeDirectories.hpp"
@@ -37,7 +38,13 @@ struct Stretch
 {
     std::string tutorial;
     std::string endTime;
-    double length; // L: the case's length scale (a, H or d), m
+    double length;        // L: the case's length scale (a, H or d), m
+    std::string override; // appended to system/sphSchemes (the sensitivity checks)
+};
+
+struct Deviation
+{
+    double position = 0, velocity = 0, pressure = 0; // in dx, sqrt(g L), rho g L
 };
 
 std::filesystem::path referenceFile(const std::string& tutorial)
@@ -45,15 +52,24 @@ std::filesystem::path referenceFile(const std::string& tutorial)
     return std::filesystem::path(ISPH_SOURCE_DIR) / "tests/cases/reference" / (tutorial + ".csv");
 }
 
-void checkStretch(const Stretch& s)
+// Runs the stretch and compares it with the reference.
+Deviation compareStretch(const Stretch& s)
 {
-    ScratchCase c(s.tutorial, "SchemeRegression_" + s.tutorial);
+    Deviation result;
+    ScratchCase c(s.tutorial,
+                  "SchemeRegression_" + s.tutorial + (s.override.empty() ? "" : "_changed"));
     c.set("system/controlDict", "endTime", s.endTime);
     c.set("system/controlDict", "writeInterval", s.endTime);
-    ASSERT_EQ(c.run("particleSetup"), 0) << c.log("particleSetup");
-    ASSERT_EQ(c.run("isphFoam"), 0) << c.log("isphFoam");
+    if (!s.override.empty())
+        std::ofstream(c.dir() / "system/sphSchemes", std::ios::app) << s.override << "\n";
+    EXPECT_EQ(c.run("particleSetup"), 0) << c.log("particleSetup");
+    EXPECT_EQ(c.run("isphFoam"), 0) << c.log("isphFoam");
     const auto times = listTimeDirectories(c.dir());
-    ASSERT_FALSE(times.empty());
+    if (times.empty())
+    {
+        ADD_FAILURE() << "no time directory";
+        return result;
+    }
     const ParticleFile last = c.read(times.back().name);
     const ParticleSet& p = last.particles;
     const double dx = p.spacing, g = 9.81, rho = 1000;
@@ -68,14 +84,19 @@ void checkStretch(const Stretch& s)
                 out << p.id[a] << ' ' << p.position[a][0] << ' ' << p.position[a][1] << ' '
                     << p.velocity[a][0] << ' ' << p.velocity[a][1] << ' ' << p.pressure[a]
                     << '\n';
-        GTEST_SKIP() << "wrote " << referenceFile(s.tutorial);
+        std::cout << "wrote " << referenceFile(s.tutorial) << "\n";
+        return result;
     }
 
     std::map<label, std::size_t> index;
     for (std::size_t a = 0; a < p.size(); ++a)
         index[p.id[a]] = a;
     std::ifstream in(referenceFile(s.tutorial));
-    ASSERT_TRUE(in) << "no reference " << referenceFile(s.tutorial);
+    if (!in)
+    {
+        ADD_FAILURE() << "no reference " << referenceFile(s.tutorial);
+        return result;
+    }
     std::string line;
     std::getline(in, line);
     double refTime = 0;
@@ -90,7 +111,11 @@ void checkStretch(const Stretch& s)
     while (in >> id >> x >> y >> u >> v >> pr)
     {
         const auto it = index.find(id);
-        ASSERT_NE(it, index.end()) << "particle " << id << " of the reference is missing";
+        if (it == index.end())
+        {
+            ADD_FAILURE() << "particle " << id << " of the reference is missing";
+            return result;
+        }
         const std::size_t a = it->second;
         const double e = std::hypot(p.position[a][0] - x, p.position[a][1] - y) / dx;
         if (e > dr)
@@ -102,12 +127,28 @@ void checkStretch(const Stretch& s)
         ++compared;
     }
     EXPECT_GT(compared, 100u);
-    EXPECT_LE(dr, 1e-6) << "position, in dx (worst particle " << worst << ")";
-    EXPECT_LE(du, 1e-6) << "velocity, in sqrt(g L)";
-    EXPECT_LE(dp, 1e-6) << "pressure, in rho g L";
-    std::cout << s.tutorial << ": " << compared << " particles at t = " << last.time
-              << ": max |dr| " << dr << " dx, |du| " << du << " sqrt(gL), |dp| " << dp
-              << " rho g L\n";
+    std::cout << s.tutorial << (s.override.empty() ? "" : " with " + s.override) << ": "
+              << compared << " particles at t = " << last.time << ": max |dr| " << dr
+              << " dx, |du| " << du << " sqrt(gL), |dp| " << dp << " rho g L (worst position: id "
+              << worst << ")\n";
+    return {dr, du, dp};
+}
+
+void checkStretch(const Stretch& s)
+{
+    const Deviation d = compareStretch(s);
+    EXPECT_LE(d.position, 1e-6) << "position, in dx";
+    EXPECT_LE(d.velocity, 1e-6) << "velocity, in sqrt(g L)";
+    EXPECT_LE(d.pressure, 1e-6) << "pressure, in rho g L";
+}
+
+// A small change of a scheme's coefficient must show: otherwise the
+// comparison above could not fail.
+void checkSensitive(const Stretch& s)
+{
+    const Deviation d = compareStretch(s);
+    EXPECT_GT(d.position, 1e-5) << "position, in dx";
+    EXPECT_GT(d.pressure, 1e-5) << "pressure, in rho g L";
 }
 } // namespace
 
@@ -121,4 +162,15 @@ TEST(SchemeRegression, HydrostaticTankMatchesTheReference)
 TEST(SchemeRegression, SolitaryWaveRunupMatchesTheReference)
 {
     checkStretch({"solitaryWaveRunup", "0.04", 0.21});
+}
+
+TEST(SchemeRegression, DamBreakIsSensitiveToTheShiftingCoefficient)
+{
+    checkSensitive({"damBreak", "0.03", 1.0,
+                    "shifting { type fickian; coefficient 0.0505; maxShift 0.2; }"});
+}
+
+TEST(SchemeRegression, HydrostaticTankIsSensitiveToTheSourcesDensityWeight)
+{
+    checkSensitive({"hydrostaticTank", "0.04", 0.5, "pressureSource { densityWeight 0.0505; }"});
 }

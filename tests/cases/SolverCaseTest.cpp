@@ -6,6 +6,8 @@
 
 #include <gtest/gtest.h>
 
+#include <fstream>
+
 #include <algorithm>
 #include <cmath>
 
@@ -216,26 +218,26 @@ void expectSchemeError(const ScratchCase& c, const std::string& expected)
 }
 } // namespace
 
-// A scheme keyword with a value out of range: the file, the line and the
-// keyword, and the range expected.
+// A scheme coefficient out of range, after the tutorial's preset: the
+// solver exits 1 with the file, the line, the keyword and the range.
 TEST(BadInput, SurfaceDivergenceOutOfRangeNamesKeywordAndRange)
 {
     ScratchCase c = coarseDamBreak("BadSurfaceDivergence", 0.2, 0.05);
     ASSERT_EQ(c.run("particleSetup"), 0);
-    c.set("system/sphSchemes", "freeSurfaceDetection", "densityAndDivergence");
-    c.set("system/sphSchemes", "freeSurfacePositionDivergence", "2.5");
-    expectSchemeError(c, "keyword 'freeSurfacePositionDivergence': expected a value in (0, 2)");
+    std::ofstream(c.dir() / "system/sphSchemes", std::ios::app)
+        << "freeSurface { positionDivergence 2.5; }\n";
+    expectSchemeError(c, "keyword 'positionDivergence' of densityAndDivergence: expected a value "
+                         "in (0, 2), found 2.5");
 }
 
-// densitySourceWeight relaxes the density-invariant source; at 0 that source
-// would make no pressure at all, so (0, 1] is asked for, with the keyword's line.
-TEST(BadInput, DensityInvariantSourceWeightZeroNamesKeywordAndRange)
+// A keyword of the flat format the scheme file once had: where it moved.
+TEST(BadInput, FlatSchemeKeywordSaysWhereItMoved)
 {
-    ScratchCase c = coarseDamBreak("BadDensitySourceWeight", 0.2, 0.05);
+    ScratchCase c = coarseDamBreak("FlatSchemeKeyword", 0.2, 0.05);
     ASSERT_EQ(c.run("particleSetup"), 0);
-    c.set("system/sphSchemes", "freeSurfaceDensityRatio", "0.99; densitySourceWeight 0");
-    expectSchemeError(c, "keyword 'densitySourceWeight': expected a value in (0, 1] for "
-                         "pressureSource densityInvariant");
+    std::ofstream(c.dir() / "system/sphSchemes", std::ios::app)
+        << "densitySourceWeight 0.5;\n";
+    expectSchemeError(c, "keyword 'densitySourceWeight' has moved: write pressureSource");
 }
 
 // A fixed deltaT too large for the flow (5e-3 s at dx = 0.05: the Courant

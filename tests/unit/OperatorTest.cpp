@@ -11,6 +11,7 @@
 #include "dynamics/DensitySummation.hpp"
 #include "dynamics/FreeSurfaceDetector.hpp"
 #include "dynamics/PressureGradient.hpp"
+#include "TestModel.hpp"
 #include "dynamics/SphModel.hpp"
 #include "neighbourhood/NeighbourList.hpp"
 #include "particles/ParticleSet.hpp"
@@ -97,7 +98,7 @@ TEST(Operators, PoissonMatrixIsTheLaplacianOfAQuadratic)
     for (std::size_t i = 0; i < p.size(); ++i)
         p.pressure[i] = p.position[i].squaredNorm();
     PressurePoissonEquation ppe;
-    ppe.assemble(p, lat.neighbours, lat.model, 1e-3);
+    isph::test::assemblePaperEquation(ppe, p, lat.neighbours, lat.model, 1e-3);
     const SparseMatrix& A = ppe.matrix();
     EXPECT_NEAR((A - SparseMatrix(A.transpose())).norm(), 0.0, 1e-12 * A.norm());
 

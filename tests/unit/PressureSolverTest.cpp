@@ -83,7 +83,7 @@ SphSystem sphSystem(int n)
     computeSummationDensity(particles, neighbours, model);
     DensityThresholdDetector(0.99, model.rho0).detect(particles, neighbours);
     PressurePoissonEquation ppe;
-    ppe.assemble(particles, neighbours, model, 1e-3);
+    isph::test::assemblePaperEquation(ppe, particles, neighbours, model, 1e-3);
     return {ppe.matrix(), ppe.source(), ppe.solution()};
 }
 
@@ -91,6 +91,7 @@ ScalarField cholmodSolution(const SparseMatrix& A, const ScalarField& b)
 {
     PressureSolverControls c;
     c.solver = "CHOLMOD";
+    c.preconditioner = "none";
     ScalarField x = ScalarField::Zero(b.size());
     const SolverPerformance perf = PressureSolver::New(c)->solve(A, b, x);
     EXPECT_TRUE(perf.converged) << perf.message;

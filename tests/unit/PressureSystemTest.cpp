@@ -51,7 +51,7 @@ TEST(PressurePoissonEquation, FloatingCompressedDropletIsPinnedToZero)
     computeSummationDensity(p, nl, m);
     EXPECT_EQ(DensityThresholdDetector(0.99, m.rho0).detect(p, nl), 0u);
     PressurePoissonEquation ppe;
-    ppe.assemble(p, nl, m, 1e-3);
+    isph::test::assemblePaperEquation(ppe, p, nl, m, 1e-3);
     EXPECT_EQ(ppe.unknowns(), 16u);
     EXPECT_EQ(ppe.pinnedUnknowns(), 16u);
     ppe.solution().setConstant(123);
@@ -101,8 +101,6 @@ TEST(WallPressure, DummiesFollowTheirWallAndDryWallsTheFluid)
 TEST(WallCollision, KeepsFluidOffTheWallAndStopsItsApproach)
 {
     SphModel m = model();
-    m.wallCollision.enabled = true;
-    m.wallCollision.minDistance = 0.75;
     ParticleSet p;
     p.spacing = m.spacing;
     p.add(at(0, 0), ParticleType::wall, 0);
@@ -114,7 +112,7 @@ TEST(WallCollision, KeepsFluidOffTheWallAndStopsItsApproach)
     NeighbourList nl;
     nl.build(p, m.kernel.radius());
     std::vector<Vector> work;
-    EXPECT_EQ(separateFromWalls(p, nl, m, work), 1u);
+    EXPECT_EQ(separateFromWalls(p, nl, m, 0.75, work), 1u);
     for (std::size_t i = 0; i < p.size(); ++i)
     {
         if (p.id[i] == 1)

@@ -82,9 +82,8 @@ TEST(ViscousAcceleration, UniformFlowFeelsOnlyANoSlipWall)
     }
     std::vector<Vector> noSlip(p.size(), Vector::Zero());
     addViscousAcceleration(p, nl, model, nu, noSlip);
-    model.noSlipWalls = false;
     std::vector<Vector> slip(p.size(), Vector::Zero());
-    addViscousAcceleration(p, nl, model, nu, slip);
+    addViscousAcceleration(p, nl, model, nu, slip, WallShear::slip);
 
     int nearWall = 0;
     for (std::size_t a = 0; a < p.size(); ++a)

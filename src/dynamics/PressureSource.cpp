@@ -1,0 +1,132 @@
+#include "dynamics/PressureSource.hpp"
+
+#include "dictionary/ModelTable.hpp"
+#include "dynamics/FreeSurfaceDetector.hpp"
+#include "dynamics/SphModel.hpp"
+#include "neighbourhood/NeighbourList.hpp"
+#include "particles/ParticleSet.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace isph
+{
+
+namespace
+{
+
+// Both types: a weighted density term, with or without the divergence.
+class DensityAndVelocitySource final : public PressureSource
+{
+public:
+    DensityAndVelocitySource(scalar densityWeight, bool divergence, bool compressionOnly,
+                             const FreeSurfaceDetector& surface)
+        : weight_(densityWeight), divergence_(divergence), compressionOnly_(compressionOnly),
+          holdSparseInterior_(surface.keepsSparseInterior()),
+          floorError_(surface.densityRatio() - 1)
+    {
+    }
+
+    void compute(const ParticleSet& p, const NeighbourList& nl, const SphModel& model, scalar dt,
+                 std::vector<scalar>& source) const override
+    {
+        const std::size_t n = p.size();
+        const auto dummy = static_cast<std::uint8_t>(ParticleType::dummy);
+        const scalar r2max = model.kernel.radius() * model.kernel.radius();
+        const scalar sourceScale = 1 / (model.rho0 * dt * dt);
+        const bool needNeighbours = divergence_ || compressionOnly_;
+        source.assign(n, 0);
+#pragma omp parallel for schedule(static)
+        for (std::size_t a = 0; a < n; ++a)
+        {
+            if (p.type[a] == dummy || p.freeSurface[a])
+                continue;
+            scalar divergence = 0; // rho_a div(u*)_a
+            bool touchesSurface = false;
+            if (needNeighbours)
+            {
+                for (const std::int32_t* it = nl.begin(a); it != nl.end(a); ++it)
+                {
+                    const auto b = static_cast<std::size_t>(*it);
+                    if (p.type[b] == dummy)
+                        continue;
+                    const Vector rab = p.position[a] - p.position[b];
+                    const scalar r2 = rab.squaredNorm();
+                    if (r2 >= r2max)
+                        continue;
+                    const scalar r = std::sqrt(r2);
+                    if (divergence_ && r > 0)
+                    {
+                        const Vector ub = isFluid(p.type[b]) ? p.velocity[b] : Vector::Zero();
+                        divergence +=
+                            model.mass * (ub - p.velocity[a]).dot(rab) * model.kernel.dWdr(r) / r;
+                    }
+                    if (p.freeSurface[b])
+                        touchesSurface = true;
+                }
+            }
+            scalar densityError = p.density[a] - model.rho0;
+            if (compressionOnly_ && touchesSurface && densityError < 0)
+                densityError = 0;
+            if (holdSparseInterior_)
+                densityError = std::max(densityError, floorError_ * model.rho0);
+            source[a] = weight_ * densityError * sourceScale -
+                        (divergence_ ? divergence / (p.density[a] * dt) : 0);
+        }
+    }
+
+private:
+    scalar weight_;
+    bool divergence_;
+    bool compressionOnly_;
+    bool holdSparseInterior_;
+    scalar floorError_; // beta - 1
+};
+
+bool readCompressionOnly(const ModelCoefficients& c)
+{
+    return c.getWord("nearSurface", {"full", "compressionOnly"}, "full") == "compressionOnly";
+}
+
+using SourceTable = ModelTable<PressureSource, const SphModel&, const FreeSurfaceDetector&>;
+
+const SourceTable& sourceTable()
+{
+    static const SourceTable table(
+        "pressureSource", "densityInvariant",
+        {{"densityInvariant",
+          [](const ModelCoefficients& c, const SphModel&,
+             const FreeSurfaceDetector& s) -> std::unique_ptr<PressureSource>
+          {
+              const scalar relaxation = c.get<double>("relaxation", 1.0);
+              c.require(relaxation > 0 && relaxation <= 1, "relaxation", "a value in (0, 1]",
+                        relaxation);
+              return std::make_unique<DensityAndVelocitySource>(relaxation, false,
+                                                                readCompressionOnly(c), s);
+          }},
+         {"mixed",
+          [](const ModelCoefficients& c, const SphModel&,
+             const FreeSurfaceDetector& s) -> std::unique_ptr<PressureSource>
+          {
+              const scalar weight = c.get<double>("densityWeight", 0.05);
+              c.require(weight >= 0 && weight <= 1, "densityWeight", "a value in [0, 1]", weight);
+              return std::make_unique<DensityAndVelocitySource>(weight, true,
+                                                                readCompressionOnly(c), s);
+          }}});
+    return table;
+}
+
+} // namespace
+
+std::unique_ptr<PressureSource> PressureSource::New(const Dictionary& sphSchemes,
+                                                    const SphModel& model,
+                                                    const FreeSurfaceDetector& surface,
+                                                    std::string* summary)
+{
+    auto selected = sourceTable().select(sphSchemes, model, surface);
+    if (summary)
+        *summary = selected.summary;
+    return std::move(selected.model);
+}
+
+} // namespace isph

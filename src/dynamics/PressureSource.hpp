@@ -1,0 +1,57 @@
+#pragma once
+// The right-hand side of the pressure Poisson equation: the pressureSource
+// family of system/sphSchemes.  With the equation written as
+//   sum_b c_ab (P_a - P_b) = s_a        (PressurePoissonEquation)
+// the types are
+//   densityInvariant { relaxation 1; nearSurface full; }
+//       s_a = relaxation (rho*_a - rho0) / (rho0 dt^2)
+//     the reference paper's source (relaxation 1: the whole density error is
+//     corrected in one step; below 1 it is corrected over several);
+//   mixed { densityWeight 0.05; nearSurface full; }
+//       s_a = densityWeight (rho*_a - rho0) / (rho0 dt^2) - div(u*)_a / dt,
+//       rho_a div(u*)_a = sum_b m (u*_b - u*_a).grad W_ab
+//     the velocity divergence keeps the field smooth and the small density
+//     term keeps the density from drifting (its 1/dt^2 alone grows stiffer
+//     as dt shrinks).
+// nearSurface compressionOnly: a particle with a free-surface (Dirichlet)
+// neighbour lets only rho* > rho0 into the density term.  Its kernel is
+// truncated, so a density deficit there (about 1% for the second row with
+// the cubic spline, h = 1.3 dx, just above beta = 0.99) is missing support,
+// not expansion; the full source would pull the top rows together every step.
+// When the free-surface detector keeps particles below beta rho0 interior
+// (densityAndDivergence), their density error is held at the value it has
+// at beta rho0: a gap in a disordered support, not expansion.
+#include "core/Types.hpp"
+
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace isph
+{
+
+struct ParticleSet;
+class NeighbourList;
+class Dictionary;
+class FreeSurfaceDetector;
+struct SphModel;
+
+class PressureSource
+{
+public:
+    virtual ~PressureSource() = default;
+
+    // s_a for every particle that is an unknown of the equation (not a
+    // dummy, not on the free surface); other entries are left at 0.
+    // Needs rho* and the free-surface flags of this step.
+    virtual void compute(const ParticleSet& particles, const NeighbourList& neighbours,
+                         const SphModel& model, scalar dt, std::vector<scalar>& source) const = 0;
+
+    // The source sphSchemes.pressureSource names (densityInvariant when absent).
+    static std::unique_ptr<PressureSource> New(const Dictionary& sphSchemes,
+                                               const SphModel& model,
+                                               const FreeSurfaceDetector& surface,
+                                               std::string* summary = nullptr);
+};
+
+} // namespace isph

@@ -1,0 +1,49 @@
+#include "core/FatalError.hpp"
+#include "dictionary/Dictionary.hpp"
+#include "dictionary/ModelCoefficients.hpp"
+#include "pressure/PressureSolver.hpp"
+
+#include <algorithm>
+
+namespace isph
+{
+
+PressureSolverControls readPressureSolverControls(const Dictionary& p)
+{
+    std::vector<std::string> solvers;
+    for (const PressureSolver::Type& t : PressureSolver::types())
+        solvers.push_back(t.name);
+    PressureSolverControls c;
+    c.solver = p.getWord("solver", solvers);
+    const PressureSolver::Type& type =
+        *std::find_if(PressureSolver::types().begin(), PressureSolver::types().end(),
+                      [&](const PressureSolver::Type& t) { return t.name == c.solver; });
+    if (p.found("preconditioner"))
+    {
+        c.preconditioner = p.get<std::string>("preconditioner");
+        if (std::find(type.preconditioners.begin(), type.preconditioners.end(),
+                      c.preconditioner) == type.preconditioners.end())
+        {
+            std::string names;
+            for (const std::string& n : type.preconditioners)
+                names += (names.empty() ? "" : " ") + n;
+            throw FatalError(p.location("preconditioner") + ": keyword 'preconditioner': " +
+                             c.preconditioner + " does not go with " + c.solver + "; " + c.solver +
+                             " takes (" + names + ")");
+        }
+    }
+    else
+    {
+        c.preconditioner = type.preconditioners.front();
+    }
+    c.tolerance = p.getOrDefault<double>("tolerance", 1e-8);
+    c.relTol = p.getOrDefault<double>("relTol", 0.0);
+    c.maxIter = p.getOrDefault<int>("maxIter", 1000);
+    if (!(c.tolerance > 0) || c.relTol < 0 || c.maxIter < 1)
+        throw FatalError(p.name() + ": expected tolerance > 0, relTol >= 0 and maxIter >= 1");
+    rejectUnknownCoefficients(p, "the pressure solver",
+                              {"solver", "preconditioner", "tolerance", "relTol", "maxIter"});
+    return c;
+}
+
+} // namespace isph

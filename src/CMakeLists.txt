@@ -46,7 +46,7 @@ isph_module(setup USES core dictionary particles kernels PRIVATE_LINKS GSL::gsl)
 isph_module(pressure USES core dictionary particles neighbourhood kernels
             PRIVATE_LINKS SuiteSparse::UMFPACK SuiteSparse::CHOLMOD)
 isph_module(dynamics USES core dictionary particles kernels neighbourhood pressure)
-isph_module(case USES core dictionary particles kernels io pressure dynamics)
+isph_module(case USES core dictionary particles kernels neighbourhood io postProcessing setup pressure dynamics)
 isph_module(driver USES core particles io pressure dynamics case)
 
 # libisph: every module, for the programs.

@@ -11,10 +11,12 @@
 #include "case/Application.hpp"
 #include "case/CaseOutput.hpp"
 #include "case/CommandLine.hpp"
+#include "case/FunctionObject.hpp"
 #include "case/RunControl.hpp"
 #include "case/SolverSettings.hpp"
 #include "case/WriteSchedule.hpp"
 #include "core/FatalError.hpp"
+#include "dictionary/Dictionary.hpp"
 #include "driver/StepDriver.hpp"
 #include "io/ParticleFile.hpp"
 
@@ -71,6 +73,14 @@ int main(int argc, char* argv[])
             WriteSchedule schedule(control, t);
             CaseOutput output(caseDir, control, t);
             RunLog log(std::cout, control, settings, driver.particles(), t);
+            FunctionObjectContext context{caseDir, settings.model, driver.particles(), t,
+                                          start.name, {}, {}};
+            if (settings.domain)
+                context.domain = std::make_pair(settings.domain->min, settings.domain->max);
+            const auto functions =
+                readFunctionObjects(Dictionary::readFile(caseDir / "system/controlDict"), context);
+            for (const auto& f : functions)
+                f->execute(t, driver.particles());
             label step = 0;
 
             // Writes the last good state (unless it is on disk) and stops with the cause.
@@ -111,6 +121,8 @@ int main(int argc, char* argv[])
                     stopWithError(driver.lastGoodState(stepStart), outcome.failure);
                 log.escaped(outcome.escaped);
                 log.endStep(outcome.report);
+                for (const auto& f : functions)
+                    f->execute(t, driver.particles());
 
                 const bool write = schedule.isWriteStep(t, dt, step);
                 if (write)

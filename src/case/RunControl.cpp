@@ -46,7 +46,7 @@ const std::set<std::string>& RunControl::knownKeywords()
         "application",     "startFrom",       "startTime",      "stopAt",     "endTime",
         "deltaT",          "writeControl",    "writeInterval",  "purgeWrite", "writeFormat",
         "writePrecision",  "timePrecision",   "adjustTimeStep", "maxCo",      "maxDeltaT",
-        "maxEnergyGrowth", "maxDensityChange"};
+        "maxEnergyGrowth", "maxDensityChange", "functions"};
     return keys;
 }
 

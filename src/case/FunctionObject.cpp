@@ -1,0 +1,39 @@
+#include "case/FunctionObject.hpp"
+
+#include "case/Probes.hpp"
+#include "core/FatalError.hpp"
+#include "dictionary/Dictionary.hpp"
+#include "dictionary/EditDistance.hpp"
+
+namespace isph
+{
+
+std::vector<std::unique_ptr<FunctionObject>> readFunctionObjects(const Dictionary& controlDict,
+                                                                 const FunctionObjectContext& c)
+{
+    std::vector<std::unique_ptr<FunctionObject>> list;
+    if (!controlDict.found("functions"))
+        return list;
+    if (!controlDict.isDict("functions"))
+        throw FatalError(controlDict.location("functions") +
+                         ": keyword 'functions': expected a sub-dictionary of function objects, "
+                         "e.g. functions { wallProbes { type probes; ... } }");
+    const Dictionary& functions = controlDict.subDict("functions");
+    const std::vector<std::string> types{"probes"};
+    for (const std::string& name : functions.keywords())
+    {
+        if (!functions.isDict(name))
+            throw FatalError(functions.location(name) + ": function object '" + name +
+                             "': expected a sub-dictionary { type probes; ... }");
+        const Dictionary& dict = functions.subDict(name);
+        if (!dict.found("type"))
+            throw FatalError(functions.location(name) + ": function object '" + name +
+                             "': keyword 'type' missing: expected one of (probes)");
+        const std::string type = dict.getWord("type", types);
+        if (type == "probes")
+            list.push_back(std::make_unique<Probes>(name, dict, c));
+    }
+    return list;
+}
+
+} // namespace isph

@@ -1,0 +1,53 @@
+#pragma once
+// Function objects, as OpenFOAM's: what system/controlDict's
+//   functions
+//   {
+//       wallProbes { type probes; fields (p); probeLocations ((1.61 0.003 0)); }
+//   }
+// asks to be done at the start and after every time step, each entry a
+// model chosen by `type` (an unknown type lists the valid ones).  They see
+// the particles, never change them, and write under postProcessing/<name>/.
+#include "core/Types.hpp"
+
+#include <filesystem>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace isph
+{
+
+struct ParticleSet;
+struct SphModel;
+class Dictionary;
+
+// What a function object is built with.
+struct FunctionObjectContext
+{
+    std::filesystem::path caseDir;
+    const SphModel& model;
+    const ParticleSet& startParticles;
+    double startTime;
+    std::string startTimeName; // postProcessing/<name>/<startTimeName>/
+    // The box the particles may occupy (particleSetupDict's domain), if any.
+    std::optional<std::pair<Vector, Vector>> domain;
+    // The wall a point lies behind (on its solid side), with where it is
+    // defined, or "" when the point is on the fluid side of every wall.
+    std::function<std::string(const Vector&)> wallBehind;
+};
+
+class FunctionObject
+{
+public:
+    virtual ~FunctionObject() = default;
+    // At the start time and after each step.
+    virtual void execute(double t, const ParticleSet& particles) = 0;
+};
+
+// The function objects of `controlDict` (none when it has no `functions`).
+std::vector<std::unique_ptr<FunctionObject>> readFunctionObjects(const Dictionary& controlDict,
+                                                                 const FunctionObjectContext& c);
+
+} // namespace isph

@@ -3,8 +3,9 @@
 # results against Martin & Moyce (1952) and Shao & Gotoh's pressure findings.
 #
 #   damBreak.sh run   SOURCE_DIR BIN_DIR WORK_DIR full|fast
-#       copies the tutorial (and etc/RunFunctions) to WORK_DIR and runs its
-#       Allrun with BIN_DIR's programs; fast: dx = 0.05 m (800 fluid
+#       copies the tutorial (and etc/RunFunctions, and the sphSchemes presets
+#       etc/caseDicts that its system/sphSchemes includes) to WORK_DIR and
+#       runs its Allrun with BIN_DIR's programs; fast: dx = 0.05 m (800 fluid
 #       particles) to t = 0.6928 s (Martin & Moyce's T = 3.07).
 #   damBreak.sh front CASE_DIR MEAN MAX        mean and max |Z - Z_exp|, T <= 3
 #   damBreak.sh peakPressure CASE_DIR LO HI    max p/(rho g 2a) at T = 0.35 in [LO, HI]
@@ -34,6 +35,7 @@ run)
     mkdir -p "$work/tutorials" "$work/etc" || exit 1
     cp -r "$src/tutorials/damBreak" "$work/tutorials/" || exit 1
     cp "$src/etc/RunFunctions" "$work/etc/" || exit 1
+    cp -r "$src/etc/caseDicts" "$work/etc/" || exit 1
     case_dir="$work/tutorials/damBreak"
     (cd "$case_dir" && ./Allclean >/dev/null)
     if [ "$variant" = fast ]; then

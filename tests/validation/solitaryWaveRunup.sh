@@ -4,10 +4,12 @@
 # profiles (H/d = 0.28, 1:19.85 beach).
 #
 #   solitaryWaveRunup.sh run SOURCE_DIR BIN_DIR WORK_DIR full|fast
-#       copies the tutorial (and etc/RunFunctions) to WORK_DIR and runs its
-#       Allrun with BIN_DIR's programs.  full: the tutorial as it is; a
-#       finished run already in WORK_DIR with the same dictionaries is
-#       post-processed again rather than re-run (it takes about an hour).
+#       copies the tutorial (and etc/RunFunctions, and the sphSchemes presets
+#       etc/caseDicts that its system/sphSchemes includes) to WORK_DIR and
+#       runs its Allrun with BIN_DIR's programs.  full: the tutorial as it is;
+#       a finished run already in WORK_DIR with the same dictionaries (the
+#       presets too) is post-processed again rather than re-run (it takes
+#       about an hour).
 #       fast: dx = d/8 = 0.02625 m, to t sqrt(g/d) = 20, no figures.
 #   solitaryWaveRunup.sh crest CASE_DIR T HEIGHT_TOL POSITION_TOL
 #       the simulated crest (largest eta/d of the profile) at t sqrt(g/d) = T
@@ -83,12 +85,16 @@ windowStates() {
     cat "$w/states"
 }
 
+# sameDictionaries SOURCE_DIR WORK_DIR: the tutorial's dictionaries, and the
+# presets its system/sphSchemes includes (#includeEtc "caseDicts/..."), are
+# those of the finished run.
 sameDictionaries() {
     local f
     for f in system/particleSetupDict system/controlDict system/sphSchemes system/sphSolution \
              constant/physicalProperties constant/g; do
-        cmp -s "$1/$f" "$2/$f" || return 1
+        cmp -s "$1/tutorials/solitaryWaveRunup/$f" "$2/tutorials/solitaryWaveRunup/$f" || return 1
     done
+    diff -rq "$1/etc/caseDicts" "$2/etc/caseDicts" >/dev/null 2>&1
 }
 
 case "$mode" in
@@ -98,7 +104,7 @@ run)
     export PATH="$bin:$PATH"
     if [ "$variant" = full ] && [ -f "$case_dir/log.isphFoam" ] &&
         tail -n 3 "$case_dir/log.isphFoam" | grep -q '^End' &&
-        sameDictionaries "$src/tutorials/solitaryWaveRunup" "$case_dir"; then
+        sameDictionaries "$src" "$work"; then
         echo "reusing the finished run in $case_dir (same dictionaries); post-processing again"
         cp "$src"/tutorials/solitaryWaveRunup/system/sample*Dict \
            "$src"/tutorials/solitaryWaveRunup/system/dynamicPressureDict "$case_dir/system/"
@@ -110,6 +116,7 @@ run)
         mkdir -p "$work/tutorials" "$work/etc" || exit 1
         cp -r "$src/tutorials/solitaryWaveRunup" "$work/tutorials/" || exit 1
         cp "$src/etc/RunFunctions" "$work/etc/" || exit 1
+        cp -r "$src/etc/caseDicts" "$work/etc/" || exit 1
         (cd "$case_dir" && ./Allclean >/dev/null)
         if [ "$variant" = fast ]; then
             # d/8, and a domain reaching the thicker dummy layers (3.5 dx behind the walls).

@@ -41,7 +41,7 @@ isph_module(kernels USES core dictionary)
 isph_module(neighbourhood USES core particles)
 isph_module(io USES core particles PRIVATE_LINKS ${VTK_LIBRARIES})
 vtk_module_autoinit(TARGETS isph_io MODULES ${VTK_LIBRARIES})
-isph_module(postProcessing USES core particles neighbourhood)
+isph_module(postProcessing USES core particles kernels neighbourhood)
 isph_module(setup USES core dictionary particles kernels PRIVATE_LINKS GSL::gsl)
 isph_module(pressure USES core dictionary particles neighbourhood kernels
             PRIVATE_LINKS SuiteSparse::UMFPACK SuiteSparse::CHOLMOD)

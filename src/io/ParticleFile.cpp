@@ -22,6 +22,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <optional>
 #include <set>
 #include <sstream>
 #include <system_error>
@@ -329,7 +330,38 @@ vtkDataArray* optionalArray(vtkPointData* pd, const std::filesystem::path& file,
     return requiredArray(pd, file, name, n, 1);
 }
 
-double fieldScalar(vtkFieldData* fd, const char* name)
+std::string nonFiniteText(double value)
+{
+    return std::isnan(value) ? "nan" : (value > 0 ? "inf" : "-inf");
+}
+
+// A NaN or infinity read from a file is reported where it is read, with the
+// file, the array, the particle and its id: read silently it would surface
+// steps later as a failed pressure solve or a particle lost from the domain.
+// id: the particle's id, none while the id itself is being read;
+// components: the array's, to name the component of a vector.
+void requireFinite(const std::filesystem::path& file, const std::string& what, vtkIdType i,
+                   std::optional<label> id, double value, int component = 0, int components = 1)
+{
+    if (std::isfinite(value))
+    {
+        return;
+    }
+    std::string message = "'" + file.string() + "': " + what + ": particle " + std::to_string(i);
+    if (id)
+    {
+        message += " (id " + std::to_string(*id) + ")";
+    }
+    message += " has a non-finite value (" + nonFiniteText(value) + ")";
+    if (components > 1)
+    {
+        message += " in component " +
+                   (component < 3 ? std::string(1, "xyz"[component]) : std::to_string(component));
+    }
+    throw FatalError(message);
+}
+
+double fieldScalar(const std::filesystem::path& file, vtkFieldData* fd, const char* name)
 {
     if (fd == nullptr)
     {
@@ -340,7 +372,13 @@ double fieldScalar(vtkFieldData* fd, const char* name)
     {
         return 0;
     }
-    return array->GetComponent(0, 0);
+    const double value = array->GetComponent(0, 0);
+    if (!std::isfinite(value))
+    {
+        throw FatalError("'" + file.string() + "': field data '" + name +
+                         "' has a non-finite value (" + nonFiniteText(value) + ")");
+    }
+    return value;
 }
 
 label toLabel(double value)
@@ -444,19 +482,40 @@ ParticleFile readParticleFile(const std::filesystem::path& file)
     ParticleFile data;
     ParticleSet& particles = data.particles;
     particles.resize(static_cast<std::size_t>(n));
+    const int velocityComponents = velocity->GetNumberOfComponents();
     for (vtkIdType i = 0; i < n; ++i)
     {
         const auto k = static_cast<std::size_t>(i);
+        // The id first: the messages about the other arrays name it.
+        const double idValue = id->GetComponent(i, 0);
+        requireFinite(file, "point array 'id'", i, std::nullopt, idValue);
+        particles.id[k] = toLabel(idValue);
+        const label pid = particles.id[k];
+
+        // Every component is checked, also those a 2D build does not use (z):
+        // a NaN there means the file is damaged all the same.
         double xyz[3];
         poly->GetPoint(i, xyz);
+        for (int c = 0; c < 3; ++c)
+        {
+            requireFinite(file, "the positions (Points)", i, pid, xyz[c], c, 3);
+        }
+        for (int c = 0; c < velocityComponents; ++c)
+        {
+            requireFinite(file, "point array 'U'", i, pid, velocity->GetComponent(i, c), c,
+                          velocityComponents);
+        }
         for (int d = 0; d < dim; ++d)
         {
             particles.position[k][d] = xyz[d];
             particles.velocity[k][d] = velocity->GetComponent(i, d);
         }
         particles.pressure[k] = pressure->GetComponent(i, 0);
+        requireFinite(file, "point array 'p'", i, pid, particles.pressure[k]);
         particles.density[k] = density->GetComponent(i, 0);
+        requireFinite(file, "point array 'rho'", i, pid, particles.density[k]);
         const double t = type->GetComponent(i, 0);
+        requireFinite(file, "point array 'type'", i, pid, t);
         if (t < 0 || t > 255 || t != std::floor(t))
         {
             throw FatalError("'" + file.string() + "': point array 'type' has the value " +
@@ -464,10 +523,20 @@ ParticleFile readParticleFile(const std::filesystem::path& file)
                              "; expected a particle type code (0 fluid, 1 wall, 2 dummy)");
         }
         particles.type[k] = static_cast<std::uint8_t>(t);
-        particles.id[k] = toLabel(id->GetComponent(i, 0));
-        particles.wallId[k] = wallId != nullptr ? toLabel(wallId->GetComponent(i, 0)) : -1;
-        particles.freeSurface[k] =
-            freeSurface != nullptr && freeSurface->GetComponent(i, 0) != 0 ? 1 : 0;
+        particles.wallId[k] = -1;
+        if (wallId != nullptr)
+        {
+            const double w = wallId->GetComponent(i, 0);
+            requireFinite(file, "point array 'wallId'", i, pid, w);
+            particles.wallId[k] = toLabel(w);
+        }
+        particles.freeSurface[k] = 0;
+        if (freeSurface != nullptr)
+        {
+            const double f = freeSurface->GetComponent(i, 0);
+            requireFinite(file, "point array 'freeSurface'", i, pid, f);
+            particles.freeSurface[k] = f != 0 ? 1 : 0;
+        }
     }
 
     for (int a = 0; a < pd->GetNumberOfArrays(); ++a)
@@ -486,13 +555,15 @@ ParticleFile readParticleFile(const std::filesystem::path& file)
         std::vector<double> values(static_cast<std::size_t>(n));
         for (vtkIdType i = 0; i < n; ++i)
         {
-            values[static_cast<std::size_t>(i)] = array->GetComponent(i, 0);
+            const auto k = static_cast<std::size_t>(i);
+            values[k] = array->GetComponent(i, 0);
+            requireFinite(file, "point array '" + name + "'", i, particles.id[k], values[k]);
         }
         data.extraScalars[name] = std::move(values);
     }
 
-    data.time = fieldScalar(poly->GetFieldData(), "TimeValue");
-    particles.spacing = fieldScalar(poly->GetFieldData(), "spacing");
+    data.time = fieldScalar(file, poly->GetFieldData(), "TimeValue");
+    particles.spacing = fieldScalar(file, poly->GetFieldData(), "spacing");
     if (vtkFieldData* fd = poly->GetFieldData())
     {
         for (int a = 0; a < fd->GetNumberOfArrays(); ++a)
@@ -506,7 +577,7 @@ ParticleFile readParticleFile(const std::filesystem::path& file)
             const std::string name = array->GetName();
             if (name != "TimeValue" && name != "spacing")
             {
-                data.fieldScalars[name] = array->GetComponent(0, 0);
+                data.fieldScalars[name] = fieldScalar(file, fd, name.c_str());
             }
         }
     }

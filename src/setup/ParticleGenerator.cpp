@@ -2,13 +2,17 @@
 
 #include "core/FatalError.hpp"
 #include "setup/HydrostaticInitialiser.hpp"
+#include "setup/ParticleBudget.hpp"
 #include "setup/PointGrid.hpp"
 #include "setup/SolitaryWave.hpp"
+#include "setup/WallSide.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <map>
+#include <optional>
+#include <ostream>
 #include <sstream>
 #include <utility>
 
@@ -134,6 +138,52 @@ bool regionContains(const FluidRegion& region, const Point2& p)
     return polygonContains(region.points, p);
 }
 
+// "wall 'tank' (system/particleSetupDict:85)"
+std::string named(const GeometrySource& source)
+{
+    return source.origin.empty() ? source.name : source.name + " (" + source.origin + ")";
+}
+
+// Where the region's lattice points lie on the solid side of the walls:
+// "wall 'tank' (...:85), behind its line (...)", with the count of each
+// wall when several are concerned.
+std::string solidSideText(const ParticleSetupSpec& spec, const std::vector<std::size_t>& behind)
+{
+    std::size_t walls = 0;
+    for (const std::size_t count : behind)
+    {
+        walls += count > 0;
+    }
+    std::string text;
+    for (std::size_t w = 0; w < behind.size(); ++w)
+    {
+        if (behind[w] == 0)
+        {
+            continue;
+        }
+        const WallSpec& wall = spec.walls[w];
+        text += text.empty() ? "" : "; ";
+        if (walls > 1)
+        {
+            text += std::to_string(behind[w]) + " on ";
+        }
+        text += named(wall.source);
+        if (wall.shape == WallSpec::Shape::box)
+        {
+            text += ", inside the solid block";
+        }
+        else
+        {
+            const bool solidRight = wall.solidSide == SolidSide::right;
+            text +=
+                std::string(", behind its line (walking along its points the solid is on the ") +
+                (solidRight ? "right" : "left") + ": fluidSide " + (solidRight ? "left" : "right") +
+                ")";
+        }
+    }
+    return text;
+}
+
 struct SolidParticle
 {
     Point2 position;
@@ -236,13 +286,16 @@ void checkParticleSetupSpec(const ParticleSetupSpec& spec)
             checkInsideDomain(spec, wall.source, wall.points);
         }
     }
+    // Before the solitary wave's checks, whose search for the beach toe
+    // steps a quarter spacing at a time.
+    checkParticleBudget(spec);
     if (spec.solitaryWave)
     {
         checkSolitaryWave(spec);
     }
 }
 
-ParticleSet generateParticles(const ParticleSetupSpec& spec)
+ParticleSet generateParticles(const ParticleSetupSpec& spec, std::ostream* warnings)
 {
     if (dim != 2)
     {
@@ -322,6 +375,23 @@ ParticleSet generateParticles(const ParticleSetupSpec& spec)
         p.y() += latticeShift(spec, p);
         return p;
     };
+    // A lattice point more than this behind a wall line is on the wall's
+    // solid side.  Nearer ones come from rounding (a region drawn up to the
+    // wall line, a polygon edge a hair off a sloping wall) and lie within
+    // 0.99 dx of the wall layer, so they are dropped with the points in front.
+    const double behindTolerance = 0.25 * dx;
+    const auto wallBehind = [&](const Point2& p) -> std::optional<std::size_t>
+    {
+        for (std::size_t w = 0; w < chains.size(); ++w)
+        {
+            const WallChain& chain = chains[w];
+            if (depthBehindWall(chain.points, chain.closed, chain.solidSide, p) > behindTolerance)
+            {
+                return w;
+            }
+        }
+        return std::nullopt;
+    };
     for (const FluidRegion& region : spec.fluid)
     {
         const PointChain outline = regionOutline(region);
@@ -338,6 +408,8 @@ ParticleSet generateParticles(const ParticleSetupSpec& spec)
         const long j1 = static_cast<long>(std::ceil(hi.y() / dx)) + 1;
         std::size_t kept = 0;
         std::size_t inside = 0;
+        std::vector<std::size_t> behind(chains.size(), 0); // points on each wall's solid side
+        std::size_t behindAny = 0;
         for (long j = j0; j <= j1; ++j)
         {
             for (long i = i0; i <= i1; ++i)
@@ -348,12 +420,36 @@ ParticleSet generateParticles(const ParticleSetupSpec& spec)
                     continue;
                 }
                 ++inside;
+                if (const auto w = wallBehind(p))
+                {
+                    ++behind[*w];
+                    ++behindAny;
+                    continue;
+                }
                 if (insideSolidBlock(p) || solidGrid.anyWithin(p, 0.99 * dx))
                 {
                     continue;
                 }
                 ++kept;
                 fluidLattice.emplace(std::make_pair(j, i), p);
+            }
+        }
+        if (behindAny > 0)
+        {
+            const std::string counts =
+                std::to_string(behindAny) + " of its " + std::to_string(inside) + " lattice points";
+            if (!region.clipToWalls)
+            {
+                fail(region.source, counts + " lie on the solid side of " +
+                                        solidSideText(spec, behind) +
+                                        "; move the region to the fluid side, or add "
+                                        "'clipToWalls yes;' to it to drop those points");
+            }
+            if (warnings)
+            {
+                *warnings << "--> Warning: " << region.source.describe()
+                          << ": clipToWalls: dropped " << counts << " on the solid side of "
+                          << solidSideText(spec, behind) << '\n';
             }
         }
         if (kept == 0)
@@ -363,8 +459,8 @@ ParticleSet generateParticles(const ParticleSetupSpec& spec)
                      ? "no lattice point ((i+1/2) dx, (j+1/2) dx) falls inside it at spacing " +
                            std::to_string(dx) + " m: it ends up with no particles"
                      : "all its " + std::to_string(inside) +
-                           " lattice points lie inside a solid or within 0.99 dx of a wall: it "
-                           "ends up with no particles");
+                           " lattice points lie inside a solid, behind a wall or within 0.99 dx "
+                           "of a wall: it ends up with no particles");
         }
     }
 

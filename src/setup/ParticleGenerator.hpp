@@ -19,22 +19,34 @@
 //    average dx instead of dx/2), and the water settles into that gap.
 //  * A lattice point closer than 0.99 dx to a wall or dummy particle, or
 //    inside a solid block, is not fluid.
+//  * A fluid region may not reach onto a wall's solid side (WallSide.hpp:
+//    behind a polyline, inside a block) by more than dx/4: its lattice
+//    points there are a FatalError naming the region, the wall and how many,
+//    or, when the region says clipToWalls yes, are dropped with a warning
+//    saying how many.  (A region drawn up to the wall line, or a rounding
+//    error past it, is not an error.)
 //  * ids 0..N-1: fluid (row by row), then wall, then dummy particles.
 //    Density rho, velocity 0, pressure hydrostatic if asked for, else 0.
 //
 // Bad geometry (a region outside the domain, a self-intersecting polygon, a
 // box with min >= max, a region left with no particles, ...) is a FatalError
-// naming the region and where it was defined.
+// naming the region and where it was defined.  So is a setup that would make
+// more than spec.maxParticles particles, found before any is made
+// (ParticleBudget.hpp).
 #include "particles/ParticleSet.hpp"
 #include "setup/ParticleSetupSpec.hpp"
+
+#include <iosfwd>
 
 namespace isph
 {
 
-ParticleSet generateParticles(const ParticleSetupSpec& spec);
+// warnings: where the points dropped by clipToWalls are reported (none if null).
+ParticleSet generateParticles(const ParticleSetupSpec& spec, std::ostream* warnings = nullptr);
 
-// Throws FatalError for the first bad piece of geometry in spec (called by
-// generateParticles; exposed for utilities that only check a case).
+// Throws FatalError for the first bad piece of geometry in spec, and for a
+// setup over its particle budget (called by generateParticles; exposed for
+// utilities that only check a case).
 void checkParticleSetupSpec(const ParticleSetupSpec& spec);
 
 // How far the lattice point p = ((i + 1/2) dx, (j + 1/2) dx) moves up (+) or

@@ -3,6 +3,7 @@
 // spacing, the domain, the fluid regions, the walls and the initial state.
 // readParticleSetupSpec (ParticleSetupSpecReader.hpp) fills it from the
 // case's dictionaries; tests may build one directly.
+#include "core/Types.hpp"
 #include "setup/Polygon.hpp"
 #include "setup/WallLayers.hpp"
 
@@ -37,6 +38,10 @@ struct FluidRegion
     Point2 min = Point2::Zero(); // box
     Point2 max = Point2::Zero();
     PointChain points; // polygon, either orientation
+    // Lattice points on a wall's solid side (behind a polyline, inside a
+    // block) are an error unless the region asks for them to be dropped
+    // (clipToWalls yes;), e.g. a pool drawn over an obstacle.
+    bool clipToWalls = false;
 };
 
 struct WallSpec
@@ -67,10 +72,20 @@ struct SolitaryWaveSpec
     std::string crestOrigin;
 };
 
+// The most particles a setup may make unless its dictionary says otherwise
+// (maxParticles): about 3.4 GB in particleSetup and 21 GB in isphFoam
+// (ParticleBudget.hpp), beyond a first case and within a workstation.
+inline constexpr label defaultMaxParticles = 20000000;
+
 struct ParticleSetupSpec
 {
-    GeometrySource source; // the setup dictionary itself
-    double spacing = 0;    // dx [m]
+    GeometrySource source;     // the setup dictionary itself
+    double spacing = 0;        // dx [m]
+    std::string spacingOrigin; // "file:line" of 'spacing', for messages
+    // The resource guard (ParticleBudget.hpp); maxParticlesOrigin is empty
+    // when the default applies.
+    label maxParticles = defaultMaxParticles;
+    std::string maxParticlesOrigin;
     Point2 domainMin = Point2::Zero();
     Point2 domainMax = Point2::Zero();
     std::string domainOrigin;

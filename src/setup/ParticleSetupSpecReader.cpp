@@ -1,6 +1,7 @@
 #include "setup/ParticleSetupSpecReader.hpp"
 
 #include "core/FatalError.hpp"
+#include "kernels/KernelModel.hpp"
 
 #include <cmath>
 #include <ostream>
@@ -80,42 +81,43 @@ FluidRegion readFluidRegion(const Dictionary& fluid, const std::string& name,
 {
     FluidRegion region;
     region.source = {"fluid region '" + name + "'", fluid.location(name)};
-    withinRegion(region.source,
-                 [&]
-                 {
-                     if (!fluid.isDict(name))
-                     {
-                         throw FatalError(region.source.describe() +
-                                          ": expected a sub-dictionary { type ...; ... }");
-                     }
-                     const Dictionary& dict = fluid.subDict(name);
-                     const std::string type = readType(dict, region.source, {"box", "polygon"});
-                     if (type == "box")
-                     {
-                         region.shape = FluidRegion::Shape::box;
-                         region.min = point2(dict.get<Eigen::Vector3d>("min"));
-                         region.max = point2(dict.get<Eigen::Vector3d>("max"));
-                         if (warnings)
-                         {
-                             dict.warnUnknownKeywords({"type", "min", "max"}, *warnings);
-                         }
-                     }
-                     else
-                     {
-                         region.shape = FluidRegion::Shape::polygon;
-                         region.points = readPoints(dict, "points");
-                         // A polygon written closed (last point = first) is the same polygon.
-                         if (region.points.size() > 3 &&
-                             region.points.front() == region.points.back())
-                         {
-                             region.points.pop_back();
-                         }
-                         if (warnings)
-                         {
-                             dict.warnUnknownKeywords({"type", "points"}, *warnings);
-                         }
-                     }
-                 });
+    withinRegion(
+        region.source,
+        [&]
+        {
+            if (!fluid.isDict(name))
+            {
+                throw FatalError(region.source.describe() +
+                                 ": expected a sub-dictionary { type ...; ... }");
+            }
+            const Dictionary& dict = fluid.subDict(name);
+            const std::string type = readType(dict, region.source, {"box", "polygon"});
+            if (type == "box")
+            {
+                region.shape = FluidRegion::Shape::box;
+                region.min = point2(dict.get<Eigen::Vector3d>("min"));
+                region.max = point2(dict.get<Eigen::Vector3d>("max"));
+                if (warnings)
+                {
+                    dict.warnUnknownKeywords({"type", "min", "max", "clipToWalls"}, *warnings);
+                }
+            }
+            else
+            {
+                region.shape = FluidRegion::Shape::polygon;
+                region.points = readPoints(dict, "points");
+                // A polygon written closed (last point = first) is the same polygon.
+                if (region.points.size() > 3 && region.points.front() == region.points.back())
+                {
+                    region.points.pop_back();
+                }
+                if (warnings)
+                {
+                    dict.warnUnknownKeywords({"type", "points", "clipToWalls"}, *warnings);
+                }
+            }
+            region.clipToWalls = dict.getOrDefault<bool>("clipToWalls", false);
+        });
     return region;
 }
 
@@ -205,6 +207,33 @@ int readDummyLayers(const Dictionary& setupDict, double smoothingLengthRatio)
                      ": keyword 'dummyLayers': expected 'auto' or a whole number >= 0, found '" +
                      found + "'");
 }
+
+// maxParticles: a whole number >= 1 (2e7 is one), below 2^53 so that it is
+// exact as a double and as a label.
+void readMaxParticles(const Dictionary& setupDict, ParticleSetupSpec& spec)
+{
+    if (!setupDict.found("maxParticles"))
+    {
+        return;
+    }
+    spec.maxParticlesOrigin = setupDict.location("maxParticles");
+    const DictEntry& entry = setupDict.entry("maxParticles");
+    if (entry.values.size() == 1)
+    {
+        const DictValue& value = entry.values[0];
+        if (value.kind == DictValue::Kind::number && value.number >= 1 &&
+            value.number == std::floor(value.number) && value.number < 9007199254740992.0)
+        {
+            spec.maxParticles = static_cast<label>(value.number);
+            return;
+        }
+    }
+    const std::string found = entry.values.empty() ? "nothing" : entry.values[0].describe();
+    throw FatalError(spec.maxParticlesOrigin +
+                     ": keyword 'maxParticles': expected a whole number >= 1 (the most "
+                     "particles particleSetup may make), found '" +
+                     found + "'");
+}
 } // namespace
 
 ParticleSetupSpec readParticleSetupSpec(const Dictionary& setupDict, const Dictionary& sphSchemes,
@@ -216,11 +245,13 @@ ParticleSetupSpec readParticleSetupSpec(const Dictionary& setupDict, const Dicti
     if (warnings)
     {
         setupDict.warnUnknownKeywords({"spacing", "domain", "hydrostaticPressure", "dummyLayers",
-                                       "bedFittedLattice", "fluid", "walls", "initialCondition"},
+                                       "bedFittedLattice", "fluid", "walls", "initialCondition",
+                                       "maxParticles"},
                                       *warnings);
     }
 
     spec.spacing = setupDict.get<double>("spacing");
+    spec.spacingOrigin = setupDict.location("spacing");
     if (!(spec.spacing > 0) || !std::isfinite(spec.spacing))
     {
         std::ostringstream s;
@@ -228,6 +259,7 @@ ParticleSetupSpec readParticleSetupSpec(const Dictionary& setupDict, const Dicti
           << "positive, found " << spec.spacing;
         throw FatalError(s.str());
     }
+    readMaxParticles(setupDict, spec);
 
     const Dictionary& domain = setupDict.subDict("domain");
     spec.domainOrigin = setupDict.location("domain");
@@ -237,12 +269,7 @@ ParticleSetupSpec readParticleSetupSpec(const Dictionary& setupDict, const Dicti
     spec.hydrostaticPressure = setupDict.getOrDefault<bool>("hydrostaticPressure", false);
     spec.bedFittedLattice = setupDict.getOrDefault<bool>("bedFittedLattice", false);
 
-    const double ratio = sphSchemes.get<double>("smoothingLengthRatio");
-    if (!(ratio > 0))
-    {
-        throw FatalError(sphSchemes.location("smoothingLengthRatio") +
-                         ": keyword 'smoothingLengthRatio': h/dx must be positive");
-    }
+    const double ratio = readKernelModel(sphSchemes).smoothingLengthRatio;
     spec.dummyLayers = readDummyLayers(setupDict, ratio);
 
     const Dictionary& fluid = setupDict.subDict("fluid");

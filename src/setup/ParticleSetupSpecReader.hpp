@@ -9,8 +9,12 @@
 //   hydrostaticPressure yes;            optional, default no
 //   dummyLayers auto;                   optional, default auto = ceil(2 h/dx),
 //                                       h = smoothingLengthRatio dx; or an integer >= 0
+//   maxParticles 20000000;              optional, default 2e7: particleSetup stops
+//                                       before allocating more (ParticleBudget.hpp)
 //   fluid { <name> { type box; min (..); max (..); }
 //           <name> { type polygon; points ((x y) (x y) (x y) ...); } }
+//           each may add clipToWalls yes; (default no) to drop its lattice
+//           points on a wall's solid side instead of stopping
 //   walls { <name> { type polyline; points (...); fluidSide left; }  // or right
 //           <name> { type box; min (..); max (..); } }           // a solid block
 //   initialCondition { type solitaryWave; depth d; height H; crest x0;

@@ -15,10 +15,13 @@ PointGrid::PointGrid(double cellSize) : cellSize_(cellSize)
     }
 }
 
-PointGrid::CellKey PointGrid::key(long i, long j) const
+std::size_t PointGrid::CellHash::operator()(const CellKey& key) const
 {
-    // 2^31 cells either way is far beyond any setup.
-    return (static_cast<CellKey>(i) << 32) ^ static_cast<CellKey>(static_cast<std::uint32_t>(j));
+    // Unsigned arithmetic (no overflow), odd multipliers mixing both indices.
+    const auto i = static_cast<std::uint64_t>(key.i);
+    const auto j = static_cast<std::uint64_t>(key.j);
+    const std::uint64_t h = i * 0x9E3779B97F4A7C15ULL ^ (j + 0x632BE59BD9B4E019ULL + (i << 6));
+    return static_cast<std::size_t>(h ^ (h >> 29));
 }
 
 long PointGrid::cellIndex(double x) const
@@ -29,7 +32,7 @@ long PointGrid::cellIndex(double x) const
 std::size_t PointGrid::add(const Point2& p)
 {
     points_.push_back(p);
-    cells_[key(cellIndex(p.x()), cellIndex(p.y()))].push_back(points_.size() - 1);
+    cells_[CellKey{cellIndex(p.x()), cellIndex(p.y())}].push_back(points_.size() - 1);
     return points_.size() - 1;
 }
 
@@ -44,7 +47,7 @@ std::optional<std::size_t> PointGrid::nearestWithin(const Point2& p, double radi
     {
         for (long j = cj - reach; j <= cj + reach; ++j)
         {
-            const auto cell = cells_.find(key(i, j));
+            const auto cell = cells_.find(CellKey{i, j});
             if (cell == cells_.end())
             {
                 continue;

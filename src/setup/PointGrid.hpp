@@ -2,7 +2,8 @@
 // A grid of square cells that points are added to one at a time, for the
 // proximity questions of the particle generator ("is a particle already
 // within r of here?", "which wall particle is nearest?") without comparing
-// every pair.  Cells are hashed, so the grid needs no bounds.
+// every pair.  Cells are hashed by their two full indices, so the grid needs
+// no bounds and a point far from the origin shares no cell with another.
 #include "setup/Polygon.hpp"
 
 #include <cstddef>
@@ -35,13 +36,21 @@ public:
     std::size_t nearest(const Point2& p) const;
 
 private:
-    using CellKey = std::int64_t;
-    CellKey key(long i, long j) const;
+    struct CellKey
+    {
+        long i;
+        long j;
+        bool operator==(const CellKey& other) const { return i == other.i && j == other.j; }
+    };
+    struct CellHash
+    {
+        std::size_t operator()(const CellKey& key) const;
+    };
     long cellIndex(double x) const;
 
     double cellSize_;
     std::vector<Point2> points_;
-    std::unordered_map<CellKey, std::vector<std::size_t>> cells_;
+    std::unordered_map<CellKey, std::vector<std::size_t>, CellHash> cells_;
 };
 
 } // namespace isph

@@ -128,8 +128,8 @@ PointChain pointsAlongPath(const OffsetPath& path, double spacing)
             const Point2& a = p[i];
             const Point2& b = p[(i + 1) % n];
             const double length = (b - a).norm();
-            const int pieces = std::max(1, static_cast<int>(std::lround(length / spacing)));
-            for (int k = 0; k < pieces; ++k)
+            const long pieces = std::max(1L, std::lround(length / spacing));
+            for (long k = 0; k < pieces; ++k)
             {
                 out.push_back(a + (b - a) * (double(k) / pieces));
             }
@@ -140,8 +140,8 @@ PointChain pointsAlongPath(const OffsetPath& path, double spacing)
     {
         // A single straight edge with two open ends: centred in equal pieces.
         const double length = (p[1] - p[0]).norm();
-        const int pieces = std::max(1, static_cast<int>(std::lround(length / spacing)));
-        for (int k = 0; k < pieces; ++k)
+        const long pieces = std::max(1L, std::lround(length / spacing));
+        for (long k = 0; k < pieces; ++k)
         {
             out.push_back(p[0] + (p[1] - p[0]) * ((k + 0.5) / pieces));
         }
@@ -152,9 +152,9 @@ PointChain pointsAlongPath(const OffsetPath& path, double spacing)
         const Point2& a = p[0];
         const Point2& b = p[1];
         const double length = (b - a).norm();
-        const int pieces = std::max(0, static_cast<int>(std::lround(length / spacing - 0.5)));
+        const long pieces = std::max(0L, std::lround(length / spacing - 0.5));
         const double step = length / (pieces + 0.5);
-        for (int k = 0; k < pieces; ++k)
+        for (long k = 0; k < pieces; ++k)
         {
             out.push_back(a + (b - a).normalized() * ((k + 0.5) * step));
         }
@@ -165,8 +165,8 @@ PointChain pointsAlongPath(const OffsetPath& path, double spacing)
         const Point2& a = p[i];
         const Point2& b = p[i + 1];
         const double length = (b - a).norm();
-        const int pieces = std::max(1, static_cast<int>(std::lround(length / spacing)));
-        for (int k = 0; k < pieces; ++k)
+        const long pieces = std::max(1L, std::lround(length / spacing));
+        for (long k = 0; k < pieces; ++k)
         {
             out.push_back(a + (b - a) * (double(k) / pieces));
         }
@@ -176,10 +176,10 @@ PointChain pointsAlongPath(const OffsetPath& path, double spacing)
         const Point2& a = p[n - 2];
         const Point2& b = p[n - 1];
         const double length = (b - a).norm();
-        const int pieces = std::max(0, static_cast<int>(std::lround(length / spacing - 0.5)));
+        const long pieces = std::max(0L, std::lround(length / spacing - 0.5));
         const double step = length / (pieces + 0.5);
         out.push_back(a);
-        for (int k = 1; k <= pieces; ++k)
+        for (long k = 1; k <= pieces; ++k)
         {
             out.push_back(a + (b - a).normalized() * (k * step));
         }

@@ -16,6 +16,8 @@
 
 #include <filesystem>
 #include <fstream>
+#include <functional>
+#include <limits>
 #include <sstream>
 #include <unistd.h>
 
@@ -244,6 +246,75 @@ TEST(ParticleFile, MissingArrayNamesFileAndArray)
         const std::string message = e.what();
         EXPECT_NE(message.find(file.string()), std::string::npos) << message;
         EXPECT_NE(message.find("'rho'"), std::string::npos) << message;
+    }
+}
+
+namespace
+{
+// The message of the FatalError reading file throws ("(no error)" if none).
+std::string readError(const fs::path& file)
+{
+    try
+    {
+        readParticleFile(file);
+    }
+    catch (const FatalError& e)
+    {
+        return e.what();
+    }
+    return "(no error)";
+}
+} // namespace
+
+TEST(ParticleFile, NonFiniteValueNamesFileArrayParticleAndId)
+{
+    // Today's reader took these silently: a NaN in U surfaced steps later as
+    // a failed pressure solve.  sampleData's particle i has the id 100 + 3 i.
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    const double inf = std::numeric_limits<double>::infinity();
+    struct Spoilt
+    {
+        std::function<void(ParticleFile&)> spoil;
+        std::string expected;
+    };
+    const std::vector<Spoilt> cases = {
+        {[&](ParticleFile& f) { f.particles.velocity[5][dim - 1] = nan; },
+         std::string("point array 'U': particle 5 (id 115) has a non-finite value (nan) in "
+                     "component ") +
+             (dim == 2 ? "y" : "z")},
+        {[&](ParticleFile& f) { f.particles.position[3][0] = inf; },
+         "the positions (Points): particle 3 (id 109) has a non-finite value (inf) in component x"},
+        {[&](ParticleFile& f) { f.particles.pressure[0] = -inf; },
+         "point array 'p': particle 0 (id 100) has a non-finite value (-inf)"},
+        {[&](ParticleFile& f) { f.particles.density[6] = nan; },
+         "point array 'rho': particle 6 (id 118) has a non-finite value (nan)"},
+        {[&](ParticleFile& f) { f.extraScalars["p_dynamic"][4] = nan; },
+         "point array 'p_dynamic': particle 4 (id 112) has a non-finite value (nan)"},
+        {[&](ParticleFile& f) { f.time = nan; },
+         "field data 'TimeValue' has a non-finite value (nan)"},
+        {[&](ParticleFile& f) { f.fieldScalars["deltaT"] = inf; },
+         "field data 'deltaT' has a non-finite value (inf)"},
+    };
+    TempDir tmp;
+    for (const WriteFormat format : {WriteFormat::binary, WriteFormat::ascii})
+    {
+        for (const Spoilt& c : cases)
+        {
+            // VTK's ascii reader parses "nan" but not "inf": such a file fails
+            // in VTK already (a read error naming the file), before any check.
+            if (format == WriteFormat::ascii && c.expected.find("(nan)") == std::string::npos)
+            {
+                continue;
+            }
+            const auto file = tmp.path() / "0" / "particles.vtp";
+            ParticleFile data = sampleData();
+            c.spoil(data);
+            writeParticleFile(file, data, format);
+            const std::string message = readError(file);
+            EXPECT_NE(message.find("'" + file.string() + "': " + c.expected), std::string::npos)
+                << "expected '" << c.expected << "' in:\n"
+                << message;
+        }
     }
 }
 

@@ -292,8 +292,10 @@ TEST(ParticleSetup, WedgeOverAGentleSlope)
 
 TEST(ParticleSetup, SolidBlockIsHollowAndKeepsTheFluidOut)
 {
+    // The pool is drawn over the block, so it asks for the points inside the
+    // block to be dropped (without clipToWalls they are an error).
     const ParticleSet p = generateParticles(specFromText(domainText + R"(
-        fluid { pool { type box; min (0 0 0); max (2 1 0); } }
+        fluid { pool { type box; min (0 0 0); max (2 1 0); clipToWalls yes; } }
         walls { block { type box; min (0.8 0 0); max (1.2 0.4 0); } }
     )"));
     const double dx = 0.02;
@@ -405,7 +407,12 @@ TEST(ParticleSetup, BadGeometryNamesTheFileAndTheRegion)
                 {file, "fluid region 'tiny'", "no particles"});
     expectError(domainText + "fluid { hidden { type box; min (0.5 0.5 0); max (1 1 0); } }\n"
                              "walls { b { type box; min (0.4 0.4 0); max (1.1 1.1 0); } }\n",
-                {file, "fluid region 'hidden'", "no particles", "inside a solid"});
+                {file, "fluid region 'hidden'", "625 of its 625", "wall 'b'", "inside the solid"});
+    expectError(
+        domainText +
+            "fluid { hidden { type box; min (0.5 0.5 0); max (1 1 0); clipToWalls yes; } }\n"
+            "walls { b { type box; min (0.4 0.4 0); max (1.1 1.1 0); } }\n",
+        {file, "fluid region 'hidden'", "no particles", "inside a solid"});
     expectError(domainText + "fluid { flat { type box; min (0 1 0); max (1 1 0); } }",
                 {file, "fluid region 'flat'", "min"});
     expectError(domainText + "fluid { c { type box; min (0 0 0); max (1 1 0); } }\n"

@@ -7,6 +7,7 @@
 #include "core/FatalError.hpp"
 #include "dictionary/Dictionary.hpp"
 #include "io/ParticleFile.hpp"
+#include "kernels/KernelModel.hpp"
 #include "particles/ParticleSet.hpp"
 #include "setup/ParticleGenerator.hpp"
 #include "setup/ParticleSetupSpecReader.hpp"
@@ -103,11 +104,12 @@ int main(int argc, char* argv[])
             readParticleSetupSpec(setupDict, sphSchemes, physicalProperties, gravity, &std::cerr);
         std::cout << "Generating particles from " << setupDict.fileName() << "\n\n";
         ParticleFile file;
-        file.particles = generateParticles(spec);
+        file.particles = generateParticles(spec, &std::cerr);
         file.time = 0;
 
+        // The ratio the dummy layers were counted with (the reader's).
         printSummary(std::cout, file.particles, spec,
-                     sphSchemes.get<double>("smoothingLengthRatio"));
+                     readKernelModel(sphSchemes).smoothingLengthRatio);
 
         const fs::path output = caseDir / "0" / "particles.vtp";
         fs::create_directories(output.parent_path());

@@ -2,6 +2,7 @@
 // library's setup code at several resolutions (only the spacing changes),
 // stepped with the library's projection pieces and the tutorial's solver
 // settings, timed per phase with 1 and 2 threads.  See benchmark/README.md.
+#include "case/Application.hpp"
 #include "case/RunControl.hpp"
 #include "case/SolverSettings.hpp"
 #include "core/FatalError.hpp"
@@ -264,6 +265,9 @@ struct Row
 
 int main(int argc, char* argv[])
 {
+    // As every program: passive waiting unless OMP_WAIT_POLICY is set (so
+    // OMP_WAIT_POLICY=active measures the spinning runtime).
+    waitPassivelyUnlessAsked(argv);
     try
     {
         const Options o = parse(argc, argv);

@@ -74,7 +74,7 @@ int main(int argc, char* argv[])
             CaseOutput output(caseDir, control, t);
             RunLog log(std::cout, control, settings, driver.particles(), t);
             FunctionObjectContext context{caseDir, settings.model, driver.particles(), t,
-                                          start.name, {}, {}};
+                                          start.name, {}, wallBehindTest(caseDir)};
             if (settings.domain)
                 context.domain = std::make_pair(settings.domain->min, settings.domain->max);
             const auto functions =

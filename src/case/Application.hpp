@@ -9,6 +9,11 @@
 namespace isph
 {
 
+// Programs' OpenMP threads wait passively (OMP_WAIT_POLICY=passive) unless
+// the user set OMP_WAIT_POLICY: the program sets it and re-executes itself
+// once.  runApplication calls it first; isphBenchmark calls it itself.
+void waitPassivelyUnlessAsked(char* argv[]);
+
 int runApplication(CommandLine& args, int argc, char* argv[], const std::function<void()>& body);
 
 } // namespace isph

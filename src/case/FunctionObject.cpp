@@ -4,9 +4,38 @@
 #include "core/FatalError.hpp"
 #include "dictionary/Dictionary.hpp"
 #include "dictionary/EditDistance.hpp"
+#include "setup/ParticleSetupSpecReader.hpp"
+#include "setup/WallSide.hpp"
 
 namespace isph
 {
+
+std::function<std::string(const Vector&)> wallBehindTest(const std::filesystem::path& caseDir)
+{
+    const auto setupFile = caseDir / "system/particleSetupDict";
+    if (!std::filesystem::exists(setupFile))
+        return {};
+    const ParticleSetupSpec spec = readParticleSetupSpec(
+        Dictionary::readFile(setupFile), Dictionary::readFile(caseDir / "system/sphSchemes"),
+        Dictionary::readFile(caseDir / "constant/physicalProperties"),
+        Dictionary::readFile(caseDir / "constant/g"));
+    const double tolerance = 0.25 * spec.spacing;
+    return [walls = spec.walls, tolerance](const Vector& r) -> std::string
+    {
+        const Point2 p(r[0], r[1]);
+        for (const WallSpec& w : walls)
+        {
+            const bool behind =
+                w.shape == WallSpec::Shape::box
+                    ? (p.array() > w.min.array() + tolerance).all() &&
+                          (p.array() < w.max.array() - tolerance).all()
+                    : depthBehindWall(w.points, false, w.solidSide, p) > tolerance;
+            if (behind)
+                return w.source.name + " (" + w.source.origin + ")";
+        }
+        return "";
+    };
+}
 
 std::vector<std::unique_ptr<FunctionObject>> readFunctionObjects(const Dictionary& controlDict,
                                                                  const FunctionObjectContext& c)

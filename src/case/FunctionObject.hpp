@@ -46,6 +46,12 @@ public:
     virtual void execute(double t, const ParticleSet& particles) = 0;
 };
 
+// The wall a point lies more than a quarter spacing behind (on its solid
+// side, or inside a block) by the walls of the case's
+// system/particleSetupDict, as "wall 'tank' (system/particleSetupDict:91)";
+// an empty function when the case has no such file.
+std::function<std::string(const Vector&)> wallBehindTest(const std::filesystem::path& caseDir);
+
 // The function objects of `controlDict` (none when it has no `functions`).
 std::vector<std::unique_ptr<FunctionObject>> readFunctionObjects(const Dictionary& controlDict,
                                                                  const FunctionObjectContext& c);

@@ -57,7 +57,7 @@ std::vector<Vector> readLocations(const Dictionary& dict, const FunctionObjectCo
         {
             const std::string wall = c.wallBehind(r);
             if (!wall.empty())
-                throw FatalError(where + " lies inside the solid behind wall " + wall +
+                throw FatalError(where + " lies inside the solid behind " + wall +
                                  ": a wall sensor sits on the wall's face");
         }
         out.push_back(r);

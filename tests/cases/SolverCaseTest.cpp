@@ -240,6 +240,21 @@ TEST(BadInput, FlatSchemeKeywordSaysWhereItMoved)
     expectSchemeError(c, "keyword 'densitySourceWeight' has moved: write pressureSource");
 }
 
+// A probe placed inside the wall (behind the back wall's line): the solver
+// stops before the first step with the file, the line and the probe.
+TEST(BadInput, ProbeBehindAWallNamesTheProbeAndTheWall)
+{
+    ScratchCase c = coarseDamBreak("ProbeBehindWall", 0.2, 0.05);
+    ASSERT_EQ(c.run("particleSetup"), 0);
+    c.set("system/controlDict", "probeLocations", "((0 0 0) (-0.05 0.5 0))");
+    EXPECT_EQ(c.run("isphFoam"), 1);
+    const std::string log = c.log("isphFoam");
+    EXPECT_NE(log.find("system/controlDict:"), std::string::npos) << log;
+    EXPECT_NE(log.find("probe 1 (-0.05 0.5 0) lies inside the solid behind wall 'tank'"),
+              std::string::npos)
+        << log;
+}
+
 // A fixed deltaT too large for the flow (5e-3 s at dx = 0.05: the Courant
 // number passes maxCo as the front speeds up) is named in the log, and the
 // run writes nothing that is not finite.

@@ -171,7 +171,7 @@ TEST(Probes, BadLocationsAndFieldsNameTheLineAndTheProbe)
     const SphModel m = isph::test::latticeModel(0.02);
     const ParticleSet p = block(0.02, m);
     FunctionObjectContext c{dir.path(), m, p, 0, "0", std::make_pair(at(-0.1, -0.1), at(2, 2)),
-                            [](const Vector& r) { return r[1] < 0 ? std::string("bed") : ""; }};
+                            [](const Vector& r) { return r[1] < 0 ? std::string("wall 'bed'") : ""; }};
     const std::string outside = errorOf(
         "functions\n{\n  w\n  {\n    type probes;\n    fields (p);\n"
         "    probeLocations ((0.5 0.1 0) (3 0.1 0));\n  }\n}\n",
@@ -181,7 +181,7 @@ TEST(Probes, BadLocationsAndFieldsNameTheLineAndTheProbe)
         << outside;
     const std::string solid = errorOf(
         "functions { w { type probes; fields (p); probeLocations ((0.5 -0.05 0)); } }", c);
-    EXPECT_NE(solid.find("probe 0 (0.5 -0.05 0) lies inside the solid behind wall bed"),
+    EXPECT_NE(solid.find("probe 0 (0.5 -0.05 0) lies inside the solid behind wall 'bed'"),
               std::string::npos)
         << solid;
     const std::string field = errorOf(

@@ -7,13 +7,17 @@
 #       etc/caseDicts that its system/sphSchemes includes) to WORK_DIR and
 #       runs its Allrun with BIN_DIR's programs; fast: dx = 0.05 m (800 fluid
 #       particles) to t = 0.6928 s (Martin & Moyce's T = 3.07).
-#   damBreak.sh front CASE_DIR MEAN MAX        mean and max |Z - Z_exp|, T <= 3
+#   damBreak.sh runTutorial SOURCE_DIR BIN_DIR WORK_DIR TUTORIAL
+#       copies tutorials/TUTORIAL as it is (with RunFunctions, bashrc and the
+#       presets) to WORK_DIR and runs its Allrun with BIN_DIR's programs.
+#   damBreak.sh front CASE_DIR LO HI MEAN      |Z - Z_exp|, T <= 3, unshifted (reported) and with
+#                                              the measurement's best-fit delay: in [LO, HI], mean
+#                                              error after it <= MEAN
 #   damBreak.sh peakPressure CASE_DIR LO HI    max p/(rho g 2a) at T = 0.35 in [LO, HI]
 #   damBreak.sh hydrostatic CASE_DIR BOUND     RMS p_dynamic/(rho g a), x <= a, at T = 1.05
 #                                              below BOUND and below its value at T = 0.35
-#   damBreak.sh bedOscillation CASE_DIR BOUND  bed probe at the back wall: no written value
-#                                              further than BOUND (in rho g a) from the mean
-#                                              of its two neighbours
+#   damBreak.sh bedProbe CASE_DIR BOUND        bed probe at the back wall, every step: the 99th
+#                                              percentile of |p_n - p_(n-1)| at most BOUND rho g a
 #   damBreak.sh fieldsKept CASE_DIR            dynamicPressure re-run on a time changes nothing
 # Each check prints the measured numbers and exits 1 when they miss.
 set -u
@@ -34,7 +38,7 @@ run)
     rm -rf "$work"
     mkdir -p "$work/tutorials" "$work/etc" || exit 1
     cp -r "$src/tutorials/damBreak" "$work/tutorials/" || exit 1
-    cp "$src/etc/RunFunctions" "$work/etc/" || exit 1
+    cp "$src/etc/RunFunctions" "$src/etc/bashrc" "$work/etc/" || exit 1
     cp -r "$src/etc/caseDicts" "$work/etc/" || exit 1
     case_dir="$work/tutorials/damBreak"
     (cd "$case_dir" && ./Allclean >/dev/null)
@@ -56,14 +60,38 @@ run)
     fi
     echo "ran $case_dir"
     ;;
+runTutorial)
+    # Any tutorial, as it is: copied with what its Allrun needs, then run.
+    src=$1 bin=$2 work=$3 tutorial=$4
+    rm -rf "$work"
+    mkdir -p "$work/tutorials" "$work/etc" || exit 1
+    cp -r "$src/tutorials/$tutorial" "$work/tutorials/" || exit 1
+    cp "$src/etc/RunFunctions" "$src/etc/bashrc" "$work/etc/" || exit 1
+    cp -r "$src/etc/caseDicts" "$work/etc/" || exit 1
+    (cd "$work/tutorials/$tutorial" && ./Allclean >/dev/null)
+    export PATH="$bin:$PATH"
+    "$work/tutorials/$tutorial/Allrun" || fail "Allrun of $work/tutorials/$tutorial"
+    echo "ran $work/tutorials/$tutorial"
+    ;;
 front)
-    line=$(awk '$1 == "T<=3" && $2 == "all"' "$1/postProcessing/sampleLeadingEdge/leadingEdgeErrors.dat")
+    # Both comparisons: without a time shift (reported; an instantaneous
+    # release leads the experiment's gate, so it has no bound), and with the
+    # measurement delayed by its best fit, whose delay must lie in
+    # [DELAY_LO, DELAY_HI] in T with a mean error after it at most MEAN.
+    errors="$1/postProcessing/sampleLeadingEdge/leadingEdgeErrors.dat"
+    line=$(awk '$1 == "T<=3" && $2 == "all"' "$errors")
     [ -n "$line" ] || fail "no T<=3 line in leadingEdgeErrors.dat"
     read -r _ _ n mean max <<<"$line"
-    echo "front, Martin & Moyce points with T <= 3: $n points, mean |dZ| = $mean (bound $2), max |dZ| = $max (bound $3)"
+    echo "front, Martin & Moyce points with T <= 3, no time shift: $n points, mean |dZ| = $mean, max |dZ| = $max"
     [ "$n" -ge 9 ] || fail "only $n of the 9 reference points with T <= 3 in the simulated range"
-    awk -v m="$mean" -v x="$max" -v bm="$2" -v bx="$3" 'BEGIN { exit !(m < bm && x < bx) }' ||
-        fail "front error mean $mean (< $2 wanted), max $max (< $3 wanted)"
+    delay=$(awk '/^# with the best delay of the measurement/ { print $9; exit }' "$errors")
+    line=$(awk '$1 == "delayedT<=3" && $2 == "all"' "$errors")
+    [ -n "$delay" ] && [ -n "$line" ] || fail "no delayed comparison in leadingEdgeErrors.dat"
+    read -r _ _ dn dmean dmax <<<"$line"
+    echo "front, measurement delayed by its best fit dT = $delay (bounds $2 .. $3): $dn points, mean |dZ| = $dmean (bound $4), max |dZ| = $dmax"
+    awk -v d="$delay" -v m="$dmean" -v lo="$2" -v hi="$3" -v bm="$4" \
+        'BEGIN { exit !(d >= lo && d <= hi && m <= bm) }' ||
+        fail "best-fit delay $delay (in [$2, $3] wanted), mean error after it $dmean (<= $4 wanted)"
     ;;
 peakPressure)
     row=$(summaryRow "$1" 0.35)
@@ -82,16 +110,15 @@ hydrostatic)
     awk -v e="$early" -v l="$late" -v b="$2" 'BEGIN { exit !(l < b && l < e) }' ||
         fail "RMS p_dynamic/(rho g a) at T = 1.05 is $late (< $2 and < $early wanted)"
     ;;
-bedOscillation)
-    # Written times after t = 0 (t = 0 is particleSetup's hydrostatic start,
-    # not a solver state).  The end of the run is left out of the middle
-    # points naturally (it has one neighbour).
-    result=$(awk '!/^#/ && $1 > 0 { n++; t[n] = $2; p[n] = $11 }
-        END { m = 0; for (k = 2; k < n; k++) { d = p[k] - 0.5 * (p[k - 1] + p[k + 1]); if (d < 0) d = -d;
-              if (d > m) { m = d; at = t[k] } } print m, at, n }' "$1/postProcessing/dynamicPressure/summary.dat")
-    read -r m at n <<<"$result"
-    echo "bed probe at the back wall, $n written times: largest |p_k - (p_k-1 + p_k+1)/2| = $m rho g a at T = $at (bound $2)"
-    awk -v m="$m" -v b="$2" 'BEGIN { exit !(m < b) }' || fail "bed pressure oscillation $m rho g a (< $2 wanted)"
+bedProbe)
+    # The back-wall bed corner's probe, sampled every step
+    # (postProcessing/bedProbe/<start>/p): the 99th percentile of
+    # |p_n - p_(n-1)|/(rho g a) over the steps after t = 0 at most BOUND.
+    result=$(awk 'FNR == 1 { prev = "" } !/^#/ { if (prev != "" && $1 > 0) { d = $2 - prev; if (d < 0) d = -d; print d / (1000 * 9.81 * 1) } prev = $2 }' \
+        "$1"/postProcessing/bedProbe/*/p | sort -g | awk '{ v[NR] = $1 } END { k = int(0.99 * (NR - 1)) + 1; print v[k], v[int(0.5 * (NR - 1)) + 1], NR }')
+    read -r p99 median n <<<"$result"
+    echo "bed probe at the back wall, $n steps: step-to-step |dp| 99th percentile $p99 rho g a (bound $2), median $median"
+    awk -v m="$p99" -v b="$2" 'BEGIN { exit !(m <= b) }' || fail "bed probe jumps: 99th percentile $p99 rho g a (<= $2 wanted)"
     ;;
 fieldsKept)
     # On a scratch copy of one written time (so that the case's own

@@ -115,7 +115,7 @@ run)
         rm -rf "$work"
         mkdir -p "$work/tutorials" "$work/etc" || exit 1
         cp -r "$src/tutorials/solitaryWaveRunup" "$work/tutorials/" || exit 1
-        cp "$src/etc/RunFunctions" "$work/etc/" || exit 1
+        cp "$src/etc/RunFunctions" "$src/etc/bashrc" "$work/etc/" || exit 1
         cp -r "$src/etc/caseDicts" "$work/etc/" || exit 1
         (cd "$case_dir" && ./Allclean >/dev/null)
         if [ "$variant" = fast ]; then

@@ -74,3 +74,39 @@ if(BUILD_TESTING)
   endif()
   add_subdirectory(tests)
 endif()
+
+# ---------------------------------------------------------------------------
+# Install: cmake --install <build> --prefix <P> gives the layout of a source
+# tree, so that . <P>/etc/bashrc works the same way:
+#   <P>/bin         the programs (each program's install(TARGETS) rule)
+#   <P>/etc         bashrc, RunFunctions, caseDicts/ (the #includeEtc presets,
+#                   found as <program>/../etc) and the rest of etc/
+#   <P>/tutorials   each tutorial's input only: Allrun, Allclean, README.md,
+#                   constant/, system/, plot/, validation/ (no time folders,
+#                   logs, postProcessing/, *.series or *.pvd of a run made in
+#                   the source tree)
+# ---------------------------------------------------------------------------
+install(DIRECTORY etc/ DESTINATION etc USE_SOURCE_PERMISSIONS
+        PATTERN "*.orig" EXCLUDE PATTERN "*~" EXCLUDE)
+file(GLOB ISPH_TUTORIALS LIST_DIRECTORIES true CONFIGURE_DEPENDS
+     RELATIVE "${PROJECT_SOURCE_DIR}/tutorials" "${PROJECT_SOURCE_DIR}/tutorials/*")
+foreach(tutorial ${ISPH_TUTORIALS})
+  set(from "${PROJECT_SOURCE_DIR}/tutorials/${tutorial}")
+  if(NOT IS_DIRECTORY "${from}")
+    continue()
+  endif()
+  foreach(script Allrun Allclean)
+    if(EXISTS "${from}/${script}")
+      install(PROGRAMS "${from}/${script}" DESTINATION "tutorials/${tutorial}")
+    endif()
+  endforeach()
+  if(EXISTS "${from}/README.md")
+    install(FILES "${from}/README.md" DESTINATION "tutorials/${tutorial}")
+  endif()
+  foreach(input constant system plot validation)
+    if(IS_DIRECTORY "${from}/${input}")
+      install(DIRECTORY "${from}/${input}" DESTINATION "tutorials/${tutorial}"
+              USE_SOURCE_PERMISSIONS PATTERN "*.orig" EXCLUDE PATTERN "*~" EXCLUDE)
+    endif()
+  endforeach()
+endforeach()

@@ -24,6 +24,8 @@ if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/cases/CMakeLists.txt")
   add_subdirectory(cases)
 endif()
 
+# The install (cmake --install) and a tutorial run from it (label "solver").
+add_subdirectory(install)
 add_subdirectory(validation)
 add_subdirectory(studies)
 add_subdirectory(stress)

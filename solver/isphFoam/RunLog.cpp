@@ -42,6 +42,12 @@ void RunLog::solver(const StepReport& r)
     out_ << r.solve.solverName << ":  Solving for p, Initial residual = " << r.solve.initialResidual
          << ", Final residual = " << r.solve.finalResidual << ", No Iterations "
          << r.solve.iterations << "\n";
+    if (!r.correctionSolve.solverName.empty())
+        out_ << r.correctionSolve.solverName
+             << ":  Solving for the density correction, Initial residual = "
+             << r.correctionSolve.initialResidual
+             << ", Final residual = " << r.correctionSolve.finalResidual << ", No Iterations "
+             << r.correctionSolve.iterations << "\n";
     maxIterations_ = std::max(maxIterations_, r.solve.iterations);
 }
 

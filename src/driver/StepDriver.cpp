@@ -73,6 +73,13 @@ StepOutcome StepDriver::advance(double t, double dt, const TimeStepChoice& choic
                       report.solve.message + ")";
         return out;
     }
+    if (schemes.densityCorrection && !report.correctionSolve.converged)
+    {
+        out.failure = "the density correction's pressure solve failed (" +
+                      report.correctionSolve.solverName + ": " + report.correctionSolve.message +
+                      ")";
+        return out;
+    }
     correct(fields_, model, schemes, dt, report);
     if (control_.maxDensityChange > 0 && control_.adjustTimeStep)
         report.maxDensityRate = maxDensityRate(fields_.particles, fields_.neighbours, model);

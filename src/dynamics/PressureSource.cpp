@@ -1,6 +1,7 @@
 #include "dynamics/PressureSource.hpp"
 
 #include "dictionary/ModelTable.hpp"
+#include "dynamics/DensityCorrection.hpp"
 #include "dynamics/FreeSurfaceDetector.hpp"
 #include "dynamics/SphModel.hpp"
 #include "neighbourhood/NeighbourList.hpp"
@@ -90,6 +91,15 @@ bool readCompressionOnly(const ModelCoefficients& c)
 
 using SourceTable = ModelTable<PressureSource, const SphModel&, const FreeSurfaceDetector&>;
 
+std::unique_ptr<PressureSource> densityInvariantSource(const ModelCoefficients& c,
+                                                       const FreeSurfaceDetector& s)
+{
+    const scalar relaxation = c.get<double>("relaxation", 1.0);
+    c.require(relaxation > 0 && relaxation <= 1, "relaxation", "a value in (0, 1]", relaxation);
+    return std::make_unique<DensityAndVelocitySource>(relaxation, false, readCompressionOnly(c),
+                                                      s);
+}
+
 const SourceTable& sourceTable()
 {
     static const SourceTable table(
@@ -97,13 +107,11 @@ const SourceTable& sourceTable()
         {{"densityInvariant",
           [](const ModelCoefficients& c, const SphModel&,
              const FreeSurfaceDetector& s) -> std::unique_ptr<PressureSource>
-          {
-              const scalar relaxation = c.get<double>("relaxation", 1.0);
-              c.require(relaxation > 0 && relaxation <= 1, "relaxation", "a value in (0, 1]",
-                        relaxation);
-              return std::make_unique<DensityAndVelocitySource>(relaxation, false,
-                                                                readCompressionOnly(c), s);
-          }},
+          { return densityInvariantSource(c, s); }},
+         {"velocityDivergence",
+          [](const ModelCoefficients& c, const SphModel&,
+             const FreeSurfaceDetector& s) -> std::unique_ptr<PressureSource>
+          { return std::make_unique<DensityAndVelocitySource>(0, true, false, s); }},
          {"mixed",
           [](const ModelCoefficients& c, const SphModel&,
              const FreeSurfaceDetector& s) -> std::unique_ptr<PressureSource>
@@ -117,6 +125,26 @@ const SourceTable& sourceTable()
 }
 
 } // namespace
+
+std::unique_ptr<PressureSource> readDensityCorrection(const Dictionary& sphSchemes,
+                                                      const SphModel& model,
+                                                      const FreeSurfaceDetector& surface,
+                                                      std::string* summary)
+{
+    static const SourceTable table(
+        "densityCorrection", "none",
+        {{"none",
+          [](const ModelCoefficients&, const SphModel&,
+             const FreeSurfaceDetector&) -> std::unique_ptr<PressureSource> { return nullptr; }},
+         {"positionProjection",
+          [](const ModelCoefficients& c, const SphModel&,
+             const FreeSurfaceDetector& s) -> std::unique_ptr<PressureSource>
+          { return densityInvariantSource(c, s); }}});
+    auto selected = table.select(sphSchemes, model, surface);
+    if (summary)
+        *summary = selected.summary;
+    return std::move(selected.model);
+}
 
 std::unique_ptr<PressureSource> PressureSource::New(const Dictionary& sphSchemes,
                                                     const SphModel& model,

@@ -7,6 +7,10 @@
 //       s_a = relaxation (rho*_a - rho0) / (rho0 dt^2)
 //     the reference paper's source (relaxation 1: the whole density error is
 //     corrected in one step; below 1 it is corrected over several);
+//   velocityDivergence { }
+//       s_a = -div(u*)_a / dt
+//     the divergence-free source (Cummins & Rudman 1999; Lind et al. 2012):
+//     smooth, but density errors are not corrected (see DensityCorrection);
 //   mixed { densityWeight 0.05; nearSurface full; }
 //       s_a = densityWeight (rho*_a - rho0) / (rho0 dt^2) - div(u*)_a / dt,
 //       rho_a div(u*)_a = sum_b m (u*_b - u*_a).grad W_ab

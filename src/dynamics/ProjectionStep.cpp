@@ -78,6 +78,39 @@ void predict(SolverFields& f, const SphModel& model, const SphSchemes& schemes, 
     }
 }
 
+namespace
+{
+// The second projection of DensityCorrection: the same matrix with the
+// density-invariant source; its pressure Q gives the positions' correction
+// -dt^2 grad(Q)/rho, and the particles keep the velocity projection's P.
+void solveDensityCorrection(SolverFields& f, const SphModel& model, const SphSchemes& schemes,
+                            PressureSolver& solver, scalar dt, StepReport& report)
+{
+    ParticleSet& p = f.particles;
+    {
+        ScopedTimer timer(f.times.assembly);
+        schemes.densityCorrection->compute(p, f.neighbours, model, dt, f.source);
+        f.poisson.setSource(f.source);
+    }
+    {
+        ScopedTimer timer(f.times.solve);
+        report.correctionSolve =
+            solver.solve(f.poisson.matrix(), f.poisson.source(), f.poisson.solution());
+    }
+    if (!report.correctionSolve.converged)
+        return;
+    ScopedTimer timer(f.times.sweeps);
+    f.savedPressure = p.pressure;
+    const std::vector<std::uint8_t> flags = p.freeSurface;
+    f.poisson.distribute(p);
+    schemes.wallPressure->apply(p, f.neighbours, model, f.wallPressure);
+    computePressureGradient(p, f.neighbours, model, f.positionCorrection);
+    schemes.surfacePressureGradient->apply(p, f.neighbours, model, f.positionCorrection);
+    p.pressure.swap(f.savedPressure);
+    p.freeSurface = flags;
+}
+} // namespace
+
 void solvePressure(SolverFields& f, const SphModel& model, const SphSchemes& schemes,
                    PressureSolver& solver, scalar dt, StepReport& report)
 {
@@ -118,6 +151,9 @@ void solvePressure(SolverFields& f, const SphModel& model, const SphSchemes& sch
         f.poisson.distribute(p);
         schemes.wallPressure->apply(p, f.neighbours, model, f.wallPressure);
     }
+    f.positionCorrection.clear();
+    if (report.solve.converged && schemes.densityCorrection)
+        solveDensityCorrection(f, model, schemes, solver, dt, report);
 }
 
 void correct(SolverFields& f, const SphModel& model, const SphSchemes& schemes, scalar dt,
@@ -128,6 +164,7 @@ void correct(SolverFields& f, const SphModel& model, const SphSchemes& schemes, 
     computePressureGradient(p, f.neighbours, model, f.acceleration);
     schemes.surfacePressureGradient->apply(p, f.neighbours, model, f.acceleration);
     const std::size_t n = p.size();
+    const bool correctPositions = f.positionCorrection.size() == n;
     scalar maxSpeed2 = 0;
     scalar maxAcc2 = 0;
 #pragma omp parallel for schedule(static) reduction(max : maxSpeed2, maxAcc2)
@@ -137,6 +174,8 @@ void correct(SolverFields& f, const SphModel& model, const SphSchemes& schemes, 
             continue;
         p.velocity[a] -= f.acceleration[a] * dt;
         p.position[a] = f.oldPosition[a] + 0.5 * dt * (f.oldVelocity[a] + p.velocity[a]);
+        if (correctPositions)
+            p.position[a] -= (dt * dt) * f.positionCorrection[a];
         maxSpeed2 = std::max(maxSpeed2, p.velocity[a].squaredNorm());
         maxAcc2 = std::max(maxAcc2, (p.velocity[a] - f.oldVelocity[a]).squaredNorm());
     }

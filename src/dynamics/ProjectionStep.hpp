@@ -41,6 +41,8 @@ struct SolverFields
     std::vector<Vector> oldVelocity;
     std::vector<Vector> acceleration; // viscous acceleration, then grad(P)/rho
     std::vector<scalar> source;       // the Poisson equation's source, per particle
+    std::vector<Vector> positionCorrection; // dr / dt^2 of the density correction (if any)
+    std::vector<scalar> savedPressure;      // the velocity projection's, during the correction
     NeighbourList neighbours;
     WallPressure wallPressure;
     PressurePoissonEquation poisson;
@@ -52,6 +54,7 @@ struct SolverFields
 struct StepReport
 {
     SolverPerformance solve;
+    SolverPerformance correctionSolve; // the density correction's (densityCorrection on)
     std::size_t freeSurfaceParticles = 0;
     std::size_t unknowns = 0;
     scalar maxDensityDeviation = 0; // |rho* - rho0|/rho0, interior fluid at or above beta rho0

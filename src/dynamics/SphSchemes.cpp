@@ -60,8 +60,8 @@ void checkKeywords(const Dictionary& dict)
 const std::vector<std::string>& SphSchemes::families()
 {
     static const std::vector<std::string> list{
-        "kernel",       "freeSurface", "pressureSource", "surfacePressureGradient",
-        "wallPressure", "wallShear",   "shifting",       "wallCollision"};
+        "kernel",    "freeSurface", "pressureSource", "densityCorrection", "surfacePressureGradient",
+        "wallPressure", "wallShear", "shifting", "wallCollision"};
     return list;
 }
 
@@ -74,6 +74,8 @@ SphSchemes SphSchemes::read(const Dictionary& dict, const SphModel& model)
     s.summary.emplace_back("freeSurface", text);
     s.pressureSource = PressureSource::New(dict, model, *s.freeSurface, &text);
     s.summary.emplace_back("pressureSource", text);
+    s.densityCorrection = readDensityCorrection(dict, model, *s.freeSurface, &text);
+    s.summary.emplace_back("densityCorrection", text);
     s.surfacePressureGradient = SurfacePressureGradient::New(dict, &text);
     s.summary.emplace_back("surfacePressureGradient", text);
     s.wallPressure = WallPressureTreatment::New(dict, &text);

@@ -5,6 +5,7 @@
 //   kernel                   kernels/KernelModel.hpp (read first: SphModel needs it)
 //   freeSurface              FreeSurfaceDetector.hpp
 //   pressureSource           PressureSource.hpp
+//   densityCorrection        DensityCorrection.hpp
 //   surfacePressureGradient  SurfacePressureGradient.hpp
 //   wallPressure             WallPressure.hpp
 //   wallShear                ViscousAcceleration.hpp
@@ -13,6 +14,7 @@
 // Presets of whole schemes are in etc/caseDicts/sphSchemes, included with
 // #includeEtc.  A family the case does not name takes its default type, the
 // reference paper's choice or "none", which costs nothing.
+#include "dynamics/DensityCorrection.hpp"
 #include "dynamics/FreeSurfaceDetector.hpp"
 #include "dynamics/ParticleShifting.hpp"
 #include "dynamics/PressureSource.hpp"
@@ -36,6 +38,7 @@ struct SphSchemes
 {
     std::unique_ptr<FreeSurfaceDetector> freeSurface;
     std::unique_ptr<PressureSource> pressureSource;
+    std::unique_ptr<PressureSource> densityCorrection; // null: none
     std::unique_ptr<SurfacePressureGradient> surfacePressureGradient;
     std::unique_ptr<WallPressureTreatment> wallPressure;
     WallShear wallShear = WallShear::noSlip;

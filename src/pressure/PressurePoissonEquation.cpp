@@ -59,6 +59,7 @@ void PressurePoissonEquation::assemble(const ParticleSet& p, const NeighbourList
     b_.resize(static_cast<Eigen::Index>(m));
     x_.resize(static_cast<Eigen::Index>(m));
     std::vector<std::uint8_t> touchesSurface(m, 0);
+    isolated_.assign(m, 0);
 #pragma omp parallel for schedule(static)
     for (std::size_t k = 0; k < m; ++k)
     {
@@ -106,7 +107,10 @@ void PressurePoissonEquation::assemble(const ParticleSet& p, const NeighbourList
         b_[static_cast<Eigen::Index>(k)] = isolated ? 0 : sourceOf[a];
         x_[static_cast<Eigen::Index>(k)] = p.pressure[a];
         if (isolated)
+        {
             touchesSurface[k] = 1;
+            isolated_[k] = 1;
+        }
     }
     pinFloatingGroups(touchesSurface);
 }
@@ -153,6 +157,17 @@ void PressurePoissonEquation::pinFloatingGroups(const std::vector<std::uint8_t>&
         b_[static_cast<Eigen::Index>(k)] = 0;
         x_[static_cast<Eigen::Index>(k)] = 0;
     }
+}
+
+void PressurePoissonEquation::setSource(const std::vector<scalar>& sourceOf)
+{
+    const std::size_t m = particleOf_.size();
+    for (std::size_t k = 0; k < m; ++k)
+    {
+        const bool zero = isolated_[k] || (!isPinned_.empty() && isPinned_[k]);
+        b_[static_cast<Eigen::Index>(k)] = zero ? 0 : sourceOf[particleOf_[k]];
+    }
+    x_.setZero(static_cast<Eigen::Index>(m));
 }
 
 void PressurePoissonEquation::distribute(ParticleSet& p) const

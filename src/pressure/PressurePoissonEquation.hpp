@@ -43,6 +43,11 @@ public:
     void assemble(const ParticleSet& particles, const NeighbourList& neighbours,
                   const LaplacianCoefficients& laplacian, const std::vector<scalar>& sourceOf);
 
+    // A second right-hand side on the same matrix (the same particles and
+    // free surface): b from sourceOf, rows pinned or isolated in assemble()
+    // kept at 0, the initial guess 0.
+    void setSource(const std::vector<scalar>& sourceOf);
+
     std::size_t unknowns() const { return particleOf_.size(); }
     const SparseMatrix& matrix() const { return A_; }
     const ScalarField& source() const { return b_; }
@@ -65,6 +70,7 @@ private:
 
     std::size_t pinned_ = 0;
     std::vector<std::uint8_t> isPinned_;
+    std::vector<std::uint8_t> isolated_; // rows of particles coupled to nothing
     std::vector<std::int32_t> unknownOf_; // particle -> unknown, -1 if none
     std::vector<std::size_t> particleOf_; // unknown -> particle
     SparseMatrix A_;

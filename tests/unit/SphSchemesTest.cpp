@@ -205,7 +205,7 @@ TEST(SphSchemes, MissingPresetNamesTheFoldersSearchedAndWhatIsThere)
               std::string::npos)
         << e;
     EXPECT_NE(e.find(std::string(ISPH_SOURCE_DIR) + "/etc"), std::string::npos) << e;
-    EXPECT_NE(e.find("holds (breakingWave impactFlow shaoGotoh2005 stillWater)"),
+    EXPECT_NE(e.find("holds (breakingWave impactFlow impactPressure shaoGotoh2005 stillWater)"),
               std::string::npos)
         << e;
 }

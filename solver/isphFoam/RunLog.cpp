@@ -22,6 +22,7 @@ RunLog::RunLog(std::ostream& out, const RunControl& control, const SolverSetting
          << "Particle mass " << s.model.mass << ", rho0 " << s.model.rho0 << "\n";
     for (const auto& [family, selection] : s.schemes.summary)
         out_ << family << " " << selection << "\n";
+    out_ << "Turbulence " << s.turbulenceSummary << "\n";
     out_ << "Viscosity nu = " << s.viscosity.at(startTime)
          << (s.viscosity.isTable() ? " (table)" : "")
          << (s.viscosity.maximum() > 0 ? "" : " (inviscid: no viscous sweep)") << "\n"

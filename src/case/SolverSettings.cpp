@@ -76,6 +76,11 @@ SolverSettings readSolverSettings(const std::filesystem::path& caseDir, scalar s
         throw FatalError(props.location("rho") + ": keyword 'rho': expected a positive density");
     s.viscosity = readViscosity(props);
 
+    const auto turbulenceFile = caseDir / "constant/turbulenceProperties";
+    if (std::filesystem::exists(turbulenceFile))
+        s.turbulence =
+            readTurbulenceModel(Dictionary::readFile(turbulenceFile), &s.turbulenceSummary);
+
     const Dictionary gDict = Dictionary::readFile(caseDir / "constant/g");
     gDict.warnUnknownKeywords({"dimensions", "value"}, warnings);
     s.model.g = toVector(gDict.get<Eigen::Vector3d>("value"));

@@ -2,11 +2,13 @@
 // The solver's own dictionaries, read into the structures the physics uses:
 //   constant/physicalProperties  rho, nu (a constant, or "nu table ((t nu) ...)")
 //   constant/g                   value (gx gy gz)
+//   constant/turbulenceProperties simulationType laminar|LES (optional: laminar)
 //   system/sphSchemes            the scheme: one model per family (dynamics/SphSchemes.hpp)
 //   system/sphSolution           p { solver; preconditioner; tolerance; relTol; maxIter; }
 //   system/particleSetupDict     domain { min; max; }: particles leaving it are removed
 #include "dynamics/SphModel.hpp"
 #include "dynamics/SphSchemes.hpp"
+#include "dynamics/Turbulence.hpp"
 #include "dynamics/Viscosity.hpp"
 #include "kernels/KernelModel.hpp"
 #include "particles/DomainBounds.hpp"
@@ -26,6 +28,8 @@ struct SolverSettings
     KernelModel kernel;
     SphSchemes schemes;
     Viscosity viscosity;
+    std::unique_ptr<TurbulenceModel> turbulence; // null: laminar
+    std::string turbulenceSummary = "laminar";
     PressureSolverControls pressureSolver;
     std::optional<DomainBounds> domain;
 };

@@ -21,11 +21,12 @@ void ModelCoefficients::require(bool ok, const std::string& keyword,
 }
 
 void rejectUnknownCoefficients(const Dictionary& dict, const std::string& typeName,
-                               const std::vector<std::string>& valid)
+                               const std::vector<std::string>& valid,
+                               const std::string& typeKeyword)
 {
     for (const std::string& keyword : dict.keywords())
     {
-        if (keyword == "type" || std::find(valid.begin(), valid.end(), keyword) != valid.end())
+        if (keyword == typeKeyword || std::find(valid.begin(), valid.end(), keyword) != valid.end())
             continue;
         std::string list;
         for (const std::string& v : valid)

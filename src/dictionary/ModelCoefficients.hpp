@@ -69,9 +69,10 @@ private:
     mutable std::string summary_;
 };
 
-// FatalError for the first keyword of `dict` that is neither "type" nor
+// FatalError for the first keyword of `dict` that is neither typeKeyword nor
 // among `valid`: file:line, the keyword, the valid names and the nearest.
 void rejectUnknownCoefficients(const Dictionary& dict, const std::string& typeName,
-                               const std::vector<std::string>& valid);
+                               const std::vector<std::string>& valid,
+                               const std::string& typeKeyword = "type");
 
 } // namespace isph

@@ -34,8 +34,12 @@ public:
         Constructor construct;
     };
 
-    ModelTable(std::string family, std::string defaultType, std::vector<Type> types)
-        : family_(std::move(family)), default_(std::move(defaultType)), types_(std::move(types))
+    // typeKeyword: the keyword that names the type ("type"; OpenFOAM's LES
+    // dictionary calls it "model").
+    ModelTable(std::string family, std::string defaultType, std::vector<Type> types,
+               std::string typeKeyword = "type")
+        : family_(std::move(family)), default_(std::move(defaultType)), types_(std::move(types)),
+          typeKeyword_(std::move(typeKeyword))
     {
     }
 
@@ -76,10 +80,10 @@ public:
                              "': expected a sub-dictionary " + family_ + " { type " + default_ +
                              "; ... } with type one of (" + joined() + ")");
         const Dictionary& dict = parent.subDict(family_);
-        if (!dict.found("type"))
-            throw FatalError(parent.location(family_) + ": " + family_ +
-                             ": keyword 'type' missing: expected one of (" + joined() + ")");
-        return build(dict, dict.getWord("type", names()), args...);
+        if (!dict.found(typeKeyword_))
+            throw FatalError(parent.location(family_) + ": " + family_ + ": keyword '" +
+                             typeKeyword_ + "' missing: expected one of (" + joined() + ")");
+        return build(dict, dict.getWord(typeKeyword_, names()), args...);
     }
 
     // The model of the given type with the coefficients of `dict`.
@@ -91,7 +95,8 @@ public:
                 continue;
             const ModelCoefficients coefficients(dict, type);
             std::unique_ptr<Base> model = t.construct(coefficients, args...);
-            rejectUnknownCoefficients(dict, family_ + " type " + type, coefficients.read());
+            rejectUnknownCoefficients(dict, family_ + " " + typeKeyword_ + " " + type,
+                                      coefficients.read(), typeKeyword_);
             return {std::move(model), coefficients.summary()};
         }
         throw FatalError(family_ + ": unknown type '" + type + "': expected one of (" + joined() +
@@ -110,6 +115,7 @@ private:
     std::string family_;
     std::string default_;
     std::vector<Type> types_;
+    std::string typeKeyword_;
 };
 
 } // namespace isph

@@ -50,8 +50,9 @@ StepDriver::StepDriver(const SolverSettings& settings, const RunControl& control
 
 TimeStepChoice StepDriver::choose(double t)
 {
-    return timeStep_.choose(last_.maxSpeed, last_.maxAcceleration, settings_.viscosity.at(t),
-                            last_.maxDensityRate);
+    // The viscous limit with the eddy viscosity of the last step as well.
+    return timeStep_.choose(last_.maxSpeed, last_.maxAcceleration,
+                            settings_.viscosity.at(t) + last_.maxNut, last_.maxDensityRate);
 }
 
 StepOutcome StepDriver::advance(double t, double dt, const TimeStepChoice& choice)
@@ -65,7 +66,8 @@ StepOutcome StepDriver::advance(double t, double dt, const TimeStepChoice& choic
     StepOutcome out;
     StepReport& report = out.report;
     updateNeighbours(fields_, model);
-    predict(fields_, model, schemes, settings_.viscosity.at(t), dt, report);
+    predict(fields_, model, schemes, settings_.turbulence.get(), settings_.viscosity.at(t), dt,
+            report);
     solvePressure(fields_, model, schemes, *solver_, dt, report);
     if (!report.solve.converged)
     {
@@ -107,6 +109,8 @@ ParticleFile StepDriver::state(double t, double dt) const
     file.fieldScalars["deltaT"] = dt;
     file.fieldScalars["maxAcceleration"] = last_.maxAcceleration;
     file.fieldScalars["maxDensityRate"] = last_.maxDensityRate;
+    if (settings_.turbulence && fields_.nut.size() == fields_.particles.size())
+        file.extraScalars["nut"] = std::vector<double>(fields_.nut.begin(), fields_.nut.end());
     return file;
 }
 

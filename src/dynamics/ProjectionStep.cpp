@@ -39,8 +39,8 @@ void updateNeighbours(SolverFields& f, const SphModel& model)
     f.wallPressure.update(f.particles);
 }
 
-void predict(SolverFields& f, const SphModel& model, const SphSchemes& schemes, scalar nu,
-             scalar dt, StepReport& report)
+void predict(SolverFields& f, const SphModel& model, const SphSchemes& schemes,
+             const TurbulenceModel* turbulence, scalar nu, scalar dt, StepReport& report)
 {
     ScopedTimer timer(f.times.sweeps);
     ParticleSet& p = f.particles;
@@ -51,6 +51,11 @@ void predict(SolverFields& f, const SphModel& model, const SphSchemes& schemes, 
     if (nu > 0)
     {
         addViscousAcceleration(p, f.neighbours, model, nu, f.acceleration, schemes.wallShear);
+    }
+    if (turbulence)
+    {
+        turbulence->addAcceleration(p, f.neighbours, model, f.acceleration, f.nut);
+        report.maxNut = f.nut.empty() ? 0 : *std::max_element(f.nut.begin(), f.nut.end());
     }
     scalar maxMove2 = 0;
 #pragma omp parallel for schedule(static) reduction(max : maxMove2)
@@ -73,6 +78,8 @@ void predict(SolverFields& f, const SphModel& model, const SphSchemes& schemes, 
         f.neighbours.build(p, model.kernel.radius() + f.neighbourSkin);
         f.neighbours.applyLastOrder(f.oldPosition);
         f.neighbours.applyLastOrder(f.oldVelocity);
+        if (f.nut.size() == p.size())
+            f.neighbours.applyLastOrder(f.nut);
         f.wallPressure.update(p);
         report.neighboursRebuilt = true;
     }

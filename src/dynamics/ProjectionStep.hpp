@@ -11,6 +11,7 @@
 // Each piece is a short function over the solver's fields; none touches a file.
 #include "dynamics/SphModel.hpp"
 #include "dynamics/SphSchemes.hpp"
+#include "dynamics/Turbulence.hpp"
 #include "dynamics/WallPressure.hpp"
 #include "neighbourhood/NeighbourList.hpp"
 #include "particles/DomainBounds.hpp"
@@ -43,6 +44,7 @@ struct SolverFields
     std::vector<scalar> source;       // the Poisson equation's source, per particle
     std::vector<Vector> positionCorrection; // dr / dt^2 of the density correction (if any)
     std::vector<scalar> savedPressure;      // the velocity projection's, during the correction
+    std::vector<scalar> nut;                // eddy viscosity (a turbulence model on)
     NeighbourList neighbours;
     WallPressure wallPressure;
     PressurePoissonEquation poisson;
@@ -61,6 +63,7 @@ struct StepReport
     scalar maxSpeed = 0;            // after the correction
     scalar maxAcceleration = 0;     // |u_new - u_old| / dt
     scalar maxDensityRate = 0;      // max |D rho/Dt| / rho0 after the correction (if asked for)
+    scalar maxNut = 0;              // largest eddy viscosity (a turbulence model on)
     std::size_t pinnedUnknowns = 0; // in floating groups, set to P = 0
     bool neighboursRebuilt = false;
     scalar maxShift = 0;          // largest particle shift, in dx
@@ -71,8 +74,9 @@ struct StepReport
 // that keeps them valid at r* as well.
 void updateNeighbours(SolverFields& f, const SphModel& model);
 
-void predict(SolverFields& f, const SphModel& model, const SphSchemes& schemes, scalar nu,
-             scalar dt, StepReport& report);
+// turbulence: null for laminar.
+void predict(SolverFields& f, const SphModel& model, const SphSchemes& schemes,
+             const TurbulenceModel* turbulence, scalar nu, scalar dt, StepReport& report);
 
 void solvePressure(SolverFields& f, const SphModel& model, const SphSchemes& schemes,
                    PressureSolver& solver, scalar dt, StepReport& report);

@@ -1,0 +1,51 @@
+#pragma once
+// The turbulence model of constant/turbulenceProperties, as OpenFOAM's:
+//   simulationType laminar;                      nothing is computed
+//   simulationType LES;
+//   LES { model SPS; Cs 0.12; CI 0.0066; }       the sub-particle-scale model
+// (Gotoh, Shao & Memita 2004; Dalrymple & Rogers 2006, DualSPHysics'
+// "laminar + SPS"): the scales below the particle spacing, unresolved in a
+// breaking wave, act on the resolved flow through an eddy viscosity from the
+// local strain rate,
+//   grad(u)_a = sum_b V_b (u_b - u_a) grad_a W_ab            (V_b = m / rho_b; walls u = 0)
+//   S_a = (grad u + grad u^T)_a / 2,   |S| = sqrt(2 S:S)
+//   nu_t = (Cs D)^2 |S|,   D = dx (the filter width: the particle spacing)
+//   tau_a / rho_a = nu_t (2 S - (2/3) tr(S) I) - (2/3) CI D^2 |S|^2 I
+// and the SPS stress enters the momentum equation in the symmetric form
+//   (du/dt)_a += sum_b m (tau_a / rho_a^2 + tau_b / rho_b^2) . grad_a W_ab
+// over fluid neighbours (the walls' stress is that of the fluid next to them,
+// which the viscous term's wall treatment carries).  Cs 0.12 and CI 0.0066
+// are Dalrymple & Rogers' values; Cs must lie in (0, 0.5], CI in [0, 0.1].
+// nu_t is written as the point array `nut` of the particle files.
+#include "core/Types.hpp"
+
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace isph
+{
+
+struct ParticleSet;
+class NeighbourList;
+class Dictionary;
+struct SphModel;
+
+class TurbulenceModel
+{
+public:
+    virtual ~TurbulenceModel() = default;
+    // Adds the model's acceleration to `acceleration` (fluid particles) and
+    // sets nut (every particle; 0 off the fluid).
+    virtual void addAcceleration(const ParticleSet& particles, const NeighbourList& neighbours,
+                                 const SphModel& model, std::vector<Vector>& acceleration,
+                                 std::vector<scalar>& nut) const = 0;
+};
+
+// The model constant/turbulenceProperties selects (null: laminar, also when
+// the file is absent).  `summary` gets what was selected, for the log.
+std::unique_ptr<TurbulenceModel> readTurbulenceModel(const Dictionary& turbulenceProperties,
+                                                     std::string* summary = nullptr);
+
+} // namespace isph

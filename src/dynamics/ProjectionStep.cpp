@@ -52,6 +52,8 @@ void predict(SolverFields& f, const SphModel& model, const SphSchemes& schemes,
     {
         addViscousAcceleration(p, f.neighbours, model, nu, f.acceleration, schemes.wallShear);
     }
+    if (schemes.wallShear == WallShear::friction)
+        addWallFriction(p, f.neighbours, model, schemes.wallFriction, f.acceleration);
     if (turbulence)
     {
         turbulence->addAcceleration(p, f.neighbours, model, f.acceleration, f.nut);

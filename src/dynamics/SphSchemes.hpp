@@ -42,6 +42,7 @@ struct SphSchemes
     std::unique_ptr<SurfacePressureGradient> surfacePressureGradient;
     std::unique_ptr<WallPressureTreatment> wallPressure;
     WallShear wallShear = WallShear::noSlip;
+    scalar wallFriction = 0; // cf of wallShear friction
     std::unique_ptr<ParticleShifting> shifting;
     std::unique_ptr<WallCollision> wallCollision;
 

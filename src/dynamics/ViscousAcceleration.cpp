@@ -1,6 +1,8 @@
 #include "dynamics/ViscousAcceleration.hpp"
 
 #include "dictionary/ModelTable.hpp"
+
+#include <cmath>
 #include "dynamics/SphModel.hpp"
 #include "neighbourhood/NeighbourList.hpp"
 #include "particles/ParticleSet.hpp"
@@ -8,18 +10,57 @@
 namespace isph
 {
 
-WallShear readWallShear(const Dictionary& sphSchemes, std::string* summary)
+WallShearModel readWallShear(const Dictionary& sphSchemes, std::string* summary)
 {
-    static const ModelTable<WallShear> table(
+    static const ModelTable<WallShearModel> table(
         "wallShear", "noSlip",
         {{"noSlip", [](const ModelCoefficients&)
-          { return std::make_unique<WallShear>(WallShear::noSlip); }},
+          { return std::make_unique<WallShearModel>(WallShearModel{WallShear::noSlip, 0}); }},
          {"slip", [](const ModelCoefficients&)
-          { return std::make_unique<WallShear>(WallShear::slip); }}});
+          { return std::make_unique<WallShearModel>(WallShearModel{WallShear::slip, 0}); }},
+         {"friction", [](const ModelCoefficients& c)
+          {
+              const scalar cf = c.get<double>("frictionCoefficient", 0.005);
+              c.require(cf > 0 && cf <= 0.1, "frictionCoefficient", "a value in (0, 0.1]", cf);
+              return std::make_unique<WallShearModel>(WallShearModel{WallShear::friction, cf});
+          }}});
     auto selected = table.select(sphSchemes);
     if (summary)
         *summary = selected.summary;
     return *selected.model;
+}
+
+void addWallFriction(const ParticleSet& p, const NeighbourList& nl, const SphModel& model,
+                     scalar cf, std::vector<Vector>& acceleration)
+{
+    const std::size_t n = p.size();
+    const scalar reach2 = 1.25 * 1.25 * model.spacing * model.spacing;
+    const scalar factor = cf / (2 * model.spacing);
+#pragma omp parallel for schedule(dynamic, 128)
+    for (std::size_t a = 0; a < n; ++a)
+    {
+        if (!isFluid(p.type[a]))
+            continue;
+        scalar nearest2 = reach2;
+        Vector normal = Vector::Zero();
+        for (const std::int32_t* it = nl.begin(a); it != nl.end(a); ++it)
+        {
+            const auto b = static_cast<std::size_t>(*it);
+            if (isFluid(p.type[b]))
+                continue;
+            const Vector rab = p.position[a] - p.position[b];
+            const scalar r2 = rab.squaredNorm();
+            if (r2 < nearest2 && r2 > 0)
+            {
+                nearest2 = r2;
+                normal = rab / std::sqrt(r2);
+            }
+        }
+        if (normal.squaredNorm() == 0)
+            continue;
+        const Vector ut = p.velocity[a] - p.velocity[a].dot(normal) * normal;
+        acceleration[a] -= factor * ut.norm() * ut;
+    }
 }
 
 void addViscousAcceleration(const ParticleSet& p, const NeighbourList& nl, const SphModel& model,

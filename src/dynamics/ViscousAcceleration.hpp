@@ -19,16 +19,39 @@ class NeighbourList;
 class Dictionary;
 struct SphModel;
 
-// The wallShear family of system/sphSchemes: wallShear { type noSlip; } or
-// { type slip; }.
+// The wallShear family of system/sphSchemes, the walls in the viscous term:
+//   wallShear { type noSlip; }    wall and dummy particles carry u = 0
+//   wallShear { type slip; }      they take no part in it: no shear at the wall
+//   wallShear { type friction; frictionCoefficient 0.005; }
+//       a smooth bed's friction law: the walls take no part in the viscous
+//       term, and a fluid particle in the first row off a wall (its nearest
+//       wall particle within 1.25 dx) feels the bed shear stress
+//       tau_w = rho cf |u_t| u_t / 2 over its share of the wall, dx:
+//         (du/dt)_a = -cf |u_t| u_t / (2 dx),  u_t = u - (u.n) n,
+//       n from its nearest wall particle.  Where a resolved boundary layer
+//       is far thinner than a particle (a run-up tongue one or two
+//       particles thick), a no-slip wall in the viscous term acts on the
+//       whole tongue; the friction law gives the wall the drag it has.
 enum class WallShear
 {
     noSlip,
-    slip
+    slip,
+    friction
+};
+
+struct WallShearModel
+{
+    WallShear kind = WallShear::noSlip;
+    scalar frictionCoefficient = 0; // cf (friction)
 };
 
 // The treatment sphSchemes.wallShear names (noSlip when absent).
-WallShear readWallShear(const Dictionary& sphSchemes, std::string* summary = nullptr);
+WallShearModel readWallShear(const Dictionary& sphSchemes, std::string* summary = nullptr);
+
+// The friction law's acceleration, added to the fluid particles next to a wall.
+void addWallFriction(const ParticleSet& particles, const NeighbourList& neighbours,
+                     const SphModel& model, scalar frictionCoefficient,
+                     std::vector<Vector>& acceleration);
 
 void addViscousAcceleration(const ParticleSet& particles, const NeighbourList& neighbours,
                             const SphModel& model, scalar nu, std::vector<Vector>& acceleration,

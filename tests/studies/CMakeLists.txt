@@ -46,3 +46,14 @@ isph_shell_study(stillWaterPressureNoise)
 # corrected surface gradient (issue #5; tutorials/solitaryWaveRunup/README.md):
 # two runs to t sqrt(g/d) = 16, about 8 minutes.
 isph_shell_study(solitaryWaveFlatBed)
+
+# The pressure-scheme candidates on the impact of tutorials/damBreakImpact
+# (issue #15): 13 runs of about a minute on two threads; the report is
+# docs/pressure.md when run from the source tree
+# (tests/studies/pressureSchemes), <build>/tests/studies/report/pressure.md here.
+add_test(NAME study.pressureSchemes
+         COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/pressureSchemes"
+                 --bin "${ISPH_BIN_DIR}" --work "${CMAKE_CURRENT_BINARY_DIR}/pressureSchemes"
+                 --out "${CMAKE_CURRENT_BINARY_DIR}/report/pressure.md")
+set_tests_properties(study.pressureSchemes PROPERTIES LABELS study TIMEOUT 3600
+                     ENVIRONMENT OMP_NUM_THREADS=2)

@@ -128,9 +128,8 @@ double containerBytes(const SolverFields& f, const PressureSolverControls& c)
     double bytes = capacityBytes(p.position) + capacityBytes(p.velocity) +
                    capacityBytes(p.pressure) + capacityBytes(p.density) + capacityBytes(p.type) +
                    capacityBytes(p.id) + capacityBytes(p.wallId) + capacityBytes(p.freeSurface);
-    bytes +=
-        capacityBytes(f.oldPosition) + capacityBytes(f.oldVelocity) + capacityBytes(f.acceleration) +
-        capacityBytes(f.source);
+    bytes += capacityBytes(f.oldPosition) + capacityBytes(f.oldVelocity) +
+             capacityBytes(f.acceleration) + capacityBytes(f.source);
     bytes += static_cast<double>(f.neighbours.bytes());
     const SparseMatrix& A = f.poisson.matrix();
     const double rows = static_cast<double>(A.rows());

@@ -25,11 +25,10 @@ std::function<std::string(const Vector&)> wallBehindTest(const std::filesystem::
         const Point2 p(r[0], r[1]);
         for (const WallSpec& w : walls)
         {
-            const bool behind =
-                w.shape == WallSpec::Shape::box
-                    ? (p.array() > w.min.array() + tolerance).all() &&
-                          (p.array() < w.max.array() - tolerance).all()
-                    : depthBehindWall(w.points, false, w.solidSide, p) > tolerance;
+            const bool behind = w.shape == WallSpec::Shape::box
+                                    ? (p.array() > w.min.array() + tolerance).all() &&
+                                          (p.array() < w.max.array() - tolerance).all()
+                                    : depthBehindWall(w.points, false, w.solidSide, p) > tolerance;
             if (behind)
                 return w.source.name + " (" + w.source.origin + ")";
         }

@@ -37,22 +37,24 @@ std::vector<Vector> readLocations(const Dictionary& dict, const FunctionObjectCo
 {
     const auto points = dict.get<std::vector<Eigen::Vector3d>>("probeLocations");
     if (points.empty())
-        throw FatalError(dict.location("probeLocations") + ": keyword 'probeLocations' of " +
-                         name + ": expected at least one point ((x y z) ...)");
+        throw FatalError(dict.location("probeLocations") + ": keyword 'probeLocations' of " + name +
+                         ": expected at least one point ((x y z) ...)");
     std::vector<Vector> out;
     for (std::size_t i = 0; i < points.size(); ++i)
     {
         Vector r;
         for (int d = 0; d < dim; ++d)
             r[d] = points[i][d];
-        const std::string where = dict.location("probeLocations") + ": keyword 'probeLocations' of " +
-                                  name + ": probe " + std::to_string(i) + " " + locationText(r);
+        const std::string where = dict.location("probeLocations") +
+                                  ": keyword 'probeLocations' of " + name + ": probe " +
+                                  std::to_string(i) + " " + locationText(r);
         if (!r.allFinite())
             throw FatalError(where + " is not a finite point");
         if (c.domain && ((r.array() < c.domain->first.array()).any() ||
                          (r.array() > c.domain->second.array()).any()))
             throw FatalError(where + " lies outside the domain " + locationText(c.domain->first) +
-                             " - " + locationText(c.domain->second) + " (system/particleSetupDict)");
+                             " - " + locationText(c.domain->second) +
+                             " (system/particleSetupDict)");
         if (c.wallBehind)
         {
             const std::string wall = c.wallBehind(r);
@@ -126,7 +128,8 @@ Probes::Probes(const std::string& name, const Dictionary& dict, const FunctionOb
             out << "#" << std::setw(timeDigits + 7) << "Probe";
             for (std::size_t i = 0; i < points.size(); ++i)
                 out << std::setw(timeDigits + 8) << i;
-            out << "\n#" << std::setw(timeDigits + 7) << "Time" << "\n";
+            out << "\n#" << std::setw(timeDigits + 7) << "Time"
+                << "\n";
         }
         out.flush();
         files_.emplace(f, std::move(out));
@@ -162,8 +165,10 @@ ProbeSeries readProbeSeries(const fs::path& caseDir, const std::string& name,
 {
     const fs::path root = caseDir / "postProcessing" / name;
     if (!fs::is_directory(root))
-        throw FatalError("no probes " + root.string() + " (the run's controlDict has no "
-                         "functions { " + name + " { type probes; ... } })");
+        throw FatalError("no probes " + root.string() +
+                         " (the run's controlDict has no "
+                         "functions { " +
+                         name + " { type probes; ... } })");
     std::vector<std::pair<double, fs::path>> starts;
     for (const fs::directory_entry& e : fs::directory_iterator(root))
     {

@@ -9,8 +9,8 @@
 namespace isph
 {
 
-void ModelCoefficients::require(bool ok, const std::string& keyword,
-                                const std::string& expectation, double value) const
+void ModelCoefficients::require(bool ok, const std::string& keyword, const std::string& expectation,
+                                double value) const
 {
     if (ok)
         return;

@@ -52,10 +52,7 @@ public:
     const std::vector<std::string>& read() const { return read_; }
 
     // "type (keyword value, ...)" of what was read, for the log.
-    std::string summary() const
-    {
-        return summary_.empty() ? type_ : type_ + " (" + summary_ + ")";
-    }
+    std::string summary() const { return summary_.empty() ? type_ : type_ + " (" + summary_ + ")"; }
 
 private:
     void note(const std::string& keyword, const std::string& value) const

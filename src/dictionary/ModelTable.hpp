@@ -7,10 +7,9 @@
 // New() looks the sub-dictionary up in its parent (system/sphSchemes), reads
 // `type`, builds the model and rejects any coefficient the model did not
 // read.  An absent sub-dictionary selects the family's default type with
-// its default coefficients; a sub-dictionary must name its type; an unknown type is an error with file:line that
-// lists the registered ones and the nearest.  The tables are written out in
-// the family's own .cpp (a static library drops self-registering objects
-// that nothing references).
+// its default coefficients; a sub-dictionary must name its type; an unknown type is an error with
+// file:line that lists the registered ones and the nearest.  The tables are written out in the
+// family's own .cpp (a static library drops self-registering objects that nothing references).
 #include "core/FatalError.hpp"
 #include "dictionary/Dictionary.hpp"
 #include "dictionary/ModelCoefficients.hpp"

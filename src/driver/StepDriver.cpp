@@ -30,8 +30,7 @@ TimeStepSettings stepSettings(const RunControl& c, const ParticleFile& start)
 
 StepDriver::StepDriver(const SolverSettings& settings, const RunControl& control,
                        ParticleFile start, bool keepLastGood)
-    : settings_(settings), control_(control),
-      solver_(PressureSolver::New(settings.pressureSolver)),
+    : settings_(settings), control_(control), solver_(PressureSolver::New(settings.pressureSolver)),
       timeStep_(stepSettings(control, start), settings.model.spacing, settings.model.kernel.h()),
       energy_(start.particles, settings.model.mass, settings.model.g, control.maxEnergyGrowth,
               control.file, start.fieldScalars),
@@ -94,8 +93,9 @@ StepOutcome StepDriver::advance(double t, double dt, const TimeStepChoice& choic
         out.escaped = removeEscapedParticles(fields_, *settings_.domain);
     if (const auto cause = energy_.check(fields_.particles))
     {
-        out.failure = *cause + ": the scheme is unstable for this case (try a smaller maxCo or "
-                               "maxDeltaT, or a preset made for this flow, etc/caseDicts/sphSchemes)";
+        out.failure = *cause +
+                      ": the scheme is unstable for this case (try a smaller maxCo or "
+                      "maxDeltaT, or a preset made for this flow, etc/caseDicts/sphSchemes)";
         return out;
     }
     last_ = report;

@@ -54,8 +54,8 @@ const ModelTable<FreeSurfaceDetector, const SphModel&>& detectorTable()
               c.require(divergence > 0 && divergence < dim, "positionDivergence",
                         "a value in (0, " + std::to_string(dim) + ")", divergence);
               const scalar gap = c.get<double>("gapDensityRatio", 0.0);
-              c.require(gap >= 0 && gap <= beta, "gapDensityRatio",
-                        "a value in [0, densityRatio]", gap);
+              c.require(gap >= 0 && gap <= beta, "gapDensityRatio", "a value in [0, densityRatio]",
+                        gap);
               return std::make_unique<DensityAndDivergenceDetector>(beta, m.rho0, divergence,
                                                                     m.kernel, m.mass, gap);
           }}});
@@ -63,9 +63,8 @@ const ModelTable<FreeSurfaceDetector, const SphModel&>& detectorTable()
 }
 } // namespace
 
-std::unique_ptr<FreeSurfaceDetector> FreeSurfaceDetector::New(const Dictionary& sphSchemes,
-                                                              const SphModel& model,
-                                                              std::string* summary)
+std::unique_ptr<FreeSurfaceDetector>
+FreeSurfaceDetector::New(const Dictionary& sphSchemes, const SphModel& model, std::string* summary)
 {
     auto selected = detectorTable().select(sphSchemes, model);
     if (summary)

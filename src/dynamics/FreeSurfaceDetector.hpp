@@ -38,9 +38,8 @@ public:
     virtual bool keepsSparseInterior() const { return false; }
 
     // The detector sphSchemes.freeSurface names (densityThreshold when absent).
-    static std::unique_ptr<FreeSurfaceDetector> New(const Dictionary& sphSchemes,
-                                                    const SphModel& model,
-                                                    std::string* summary = nullptr);
+    static std::unique_ptr<FreeSurfaceDetector>
+    New(const Dictionary& sphSchemes, const SphModel& model, std::string* summary = nullptr);
 };
 
 // rho* < beta rho0: the particle misses part of its kernel support, so it

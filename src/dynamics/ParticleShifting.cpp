@@ -94,9 +94,11 @@ std::unique_ptr<ParticleShifting> ParticleShifting::New(const Dictionary& sphSch
 {
     static const ModelTable<ParticleShifting> table(
         "shifting", "none",
-        {{"none", [](const ModelCoefficients&) -> std::unique_ptr<ParticleShifting>
+        {{"none",
+          [](const ModelCoefficients&) -> std::unique_ptr<ParticleShifting>
           { return std::make_unique<NoShifting>(); }},
-         {"fickian", [](const ModelCoefficients& c) -> std::unique_ptr<ParticleShifting>
+         {"fickian",
+          [](const ModelCoefficients& c) -> std::unique_ptr<ParticleShifting>
           {
               ShiftingSettings s;
               s.coefficient = c.get<double>("coefficient", s.coefficient);

@@ -96,8 +96,7 @@ std::unique_ptr<PressureSource> densityInvariantSource(const ModelCoefficients& 
 {
     const scalar relaxation = c.get<double>("relaxation", 1.0);
     c.require(relaxation > 0 && relaxation <= 1, "relaxation", "a value in (0, 1]", relaxation);
-    return std::make_unique<DensityAndVelocitySource>(relaxation, false, readCompressionOnly(c),
-                                                      s);
+    return std::make_unique<DensityAndVelocitySource>(relaxation, false, readCompressionOnly(c), s);
 }
 
 const SourceTable& sourceTable()
@@ -105,9 +104,8 @@ const SourceTable& sourceTable()
     static const SourceTable table(
         "pressureSource", "densityInvariant",
         {{"densityInvariant",
-          [](const ModelCoefficients& c, const SphModel&,
-             const FreeSurfaceDetector& s) -> std::unique_ptr<PressureSource>
-          { return densityInvariantSource(c, s); }},
+          [](const ModelCoefficients& c, const SphModel&, const FreeSurfaceDetector& s)
+              -> std::unique_ptr<PressureSource> { return densityInvariantSource(c, s); }},
          {"velocityDivergence",
           [](const ModelCoefficients& c, const SphModel&,
              const FreeSurfaceDetector& s) -> std::unique_ptr<PressureSource>
@@ -137,9 +135,8 @@ std::unique_ptr<PressureSource> readDensityCorrection(const Dictionary& sphSchem
           [](const ModelCoefficients&, const SphModel&,
              const FreeSurfaceDetector&) -> std::unique_ptr<PressureSource> { return nullptr; }},
          {"positionProjection",
-          [](const ModelCoefficients& c, const SphModel&,
-             const FreeSurfaceDetector& s) -> std::unique_ptr<PressureSource>
-          { return densityInvariantSource(c, s); }}});
+          [](const ModelCoefficients& c, const SphModel&, const FreeSurfaceDetector& s)
+              -> std::unique_ptr<PressureSource> { return densityInvariantSource(c, s); }}});
     auto selected = table.select(sphSchemes, model, surface);
     if (summary)
         *summary = selected.summary;

@@ -52,8 +52,7 @@ public:
                          const SphModel& model, scalar dt, std::vector<scalar>& source) const = 0;
 
     // The source sphSchemes.pressureSource names (densityInvariant when absent).
-    static std::unique_ptr<PressureSource> New(const Dictionary& sphSchemes,
-                                               const SphModel& model,
+    static std::unique_ptr<PressureSource> New(const Dictionary& sphSchemes, const SphModel& model,
                                                const FreeSurfaceDetector& surface,
                                                std::string* summary = nullptr);
 };

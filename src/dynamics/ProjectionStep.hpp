@@ -40,8 +40,8 @@ struct SolverFields
     ParticleSet particles;
     std::vector<Vector> oldPosition;
     std::vector<Vector> oldVelocity;
-    std::vector<Vector> acceleration; // viscous acceleration, then grad(P)/rho
-    std::vector<scalar> source;       // the Poisson equation's source, per particle
+    std::vector<Vector> acceleration;       // viscous acceleration, then grad(P)/rho
+    std::vector<scalar> source;             // the Poisson equation's source, per particle
     std::vector<Vector> positionCorrection; // dr / dt^2 of the density correction (if any)
     std::vector<scalar> savedPressure;      // the velocity projection's, during the correction
     std::vector<scalar> nut;                // eddy viscosity (a turbulence model on)

@@ -80,10 +80,12 @@ std::unique_ptr<SurfacePressureGradient> SurfacePressureGradient::New(const Dict
 {
     static const ModelTable<SurfacePressureGradient> table(
         "surfacePressureGradient", "symmetric",
-        {{"symmetric", [](const ModelCoefficients&) -> std::unique_ptr<SurfacePressureGradient>
+        {{"symmetric",
+          [](const ModelCoefficients&) -> std::unique_ptr<SurfacePressureGradient>
           { return std::make_unique<SymmetricSurfaceGradient>(); }},
-         {"corrected", [](const ModelCoefficients&) -> std::unique_ptr<SurfacePressureGradient>
-          { return std::make_unique<CorrectedSurfaceGradient>(); }}});
+         {"corrected", [](const ModelCoefficients&) -> std::unique_ptr<SurfacePressureGradient> {
+              return std::make_unique<CorrectedSurfaceGradient>();
+          }}});
     auto selected = table.select(sphSchemes);
     if (summary)
         *summary = selected.summary;

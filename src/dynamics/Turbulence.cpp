@@ -85,9 +85,9 @@ private:
 
 std::unique_ptr<TurbulenceModel> readTurbulenceModel(const Dictionary& dict, std::string* summary)
 {
-    const std::string type =
-        dict.found("simulationType") ? dict.getWord("simulationType", {"laminar", "LES"})
-                                     : "laminar";
+    const std::string type = dict.found("simulationType")
+                                 ? dict.getWord("simulationType", {"laminar", "LES"})
+                                 : "laminar";
     rejectUnknownCoefficients(dict, "turbulenceProperties", {"simulationType", "LES"});
     if (type == "laminar")
     {
@@ -101,7 +101,8 @@ std::unique_ptr<TurbulenceModel> readTurbulenceModel(const Dictionary& dict, std
                          "CI 0.0066; }");
     static const ModelTable<TurbulenceModel> table(
         "LES", "SPS",
-        {{"SPS", [](const ModelCoefficients& c) -> std::unique_ptr<TurbulenceModel>
+        {{"SPS",
+          [](const ModelCoefficients& c) -> std::unique_ptr<TurbulenceModel>
           {
               const scalar Cs = c.get<double>("Cs", 0.12);
               c.require(Cs > 0 && Cs <= 0.5, "Cs", "a Smagorinsky constant in (0, 0.5]", Cs);

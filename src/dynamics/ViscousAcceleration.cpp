@@ -2,10 +2,10 @@
 
 #include "dictionary/ModelTable.hpp"
 
-#include <cmath>
 #include "dynamics/SphModel.hpp"
 #include "neighbourhood/NeighbourList.hpp"
 #include "particles/ParticleSet.hpp"
+#include <cmath>
 
 namespace isph
 {
@@ -14,10 +14,14 @@ WallShearModel readWallShear(const Dictionary& sphSchemes, std::string* summary)
 {
     static const ModelTable<WallShearModel> table(
         "wallShear", "noSlip",
-        {{"noSlip", [](const ModelCoefficients&)
-          { return std::make_unique<WallShearModel>(WallShearModel{WallShear::noSlip, 0}); }},
-         {"slip", [](const ModelCoefficients&)
-          { return std::make_unique<WallShearModel>(WallShearModel{WallShear::slip, 0}); }},
+        {{"noSlip",
+          [](const ModelCoefficients&) {
+              return std::make_unique<WallShearModel>(WallShearModel{WallShear::noSlip, 0});
+          }},
+         {"slip",
+          [](const ModelCoefficients&) {
+              return std::make_unique<WallShearModel>(WallShearModel{WallShear::slip, 0});
+          }},
          {"friction", [](const ModelCoefficients& c)
           {
               const scalar cf = c.get<double>("frictionCoefficient", 0.005);

@@ -84,9 +84,11 @@ std::unique_ptr<WallCollision> WallCollision::New(const Dictionary& sphSchemes,
 {
     static const ModelTable<WallCollision> table(
         "wallCollision", "none",
-        {{"none", [](const ModelCoefficients&) -> std::unique_ptr<WallCollision>
+        {{"none",
+          [](const ModelCoefficients&) -> std::unique_ptr<WallCollision>
           { return std::make_unique<NoWallCollision>(); }},
-         {"minimumDistance", [](const ModelCoefficients& c) -> std::unique_ptr<WallCollision>
+         {"minimumDistance",
+          [](const ModelCoefficients& c) -> std::unique_ptr<WallCollision>
           {
               const scalar d = c.get<double>("minDistance", 0.75);
               c.require(d > 0.5 && d < 1, "minDistance",

@@ -29,8 +29,7 @@ struct SphModel;
 
 // minDistance in units of dx; returns how many fluid particles were moved.
 std::size_t separateFromWalls(ParticleSet& particles, const NeighbourList& neighbours,
-                              const SphModel& model, scalar minDistance,
-                              std::vector<Vector>& work);
+                              const SphModel& model, scalar minDistance, std::vector<Vector>& work);
 
 class WallCollision
 {

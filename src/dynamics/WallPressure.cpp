@@ -98,8 +98,9 @@ std::unique_ptr<WallPressureTreatment> WallPressureTreatment::New(const Dictiona
 {
     static const ModelTable<WallPressureTreatment> table(
         "wallPressure", "wallParticles",
-        {{"wallParticles", [](const ModelCoefficients&) -> std::unique_ptr<WallPressureTreatment>
-          { return std::make_unique<WallParticlePressure>(); }}});
+        {{"wallParticles", [](const ModelCoefficients&) -> std::unique_ptr<WallPressureTreatment> {
+              return std::make_unique<WallParticlePressure>();
+          }}});
     auto selected = table.select(sphSchemes);
     if (summary)
         *summary = selected.summary;

@@ -99,7 +99,8 @@ const std::vector<PressureSolver::Type>& PressureSolver::types()
 {
     static const std::vector<Type> list = []
     {
-        std::vector<std::string> pcg{"DIC"}; // ours, with every preconditioner of Preconditioner::New
+        std::vector<std::string> pcg{
+            "DIC"}; // ours, with every preconditioner of Preconditioner::New
         for (const std::string& n : Preconditioner::names())
             if (n != "DIC")
                 pcg.push_back(n);
@@ -161,9 +162,8 @@ std::unique_ptr<PressureSolver> PressureSolver::New(const PressureSolverControls
             return std::make_unique<
                 KrylovSolver<Eigen::BiCGSTAB<Full, Eigen::DiagonalPreconditioner<scalar>>>>(
                 c, "diagonalPBiCGStab", false);
-        return std::make_unique<
-            KrylovSolver<Eigen::BiCGSTAB<Full, Eigen::IdentityPreconditioner>>>(c, "PBiCGStab",
-                                                                                false);
+        return std::make_unique<KrylovSolver<Eigen::BiCGSTAB<Full, Eigen::IdentityPreconditioner>>>(
+            c, "PBiCGStab", false);
     }
     return makeSuiteSparseSolver(c);
 }

@@ -5,13 +5,12 @@
 //   c_ab = -8 m / (rho_a + rho_b)^2 * r_ab.grad W_ab / (r_ab^2 + eta^2)  (> 0),
 // i.e. minus the paper's equation, so that the matrix is symmetric positive
 // definite; the source s_a (the paper's (rho*_a - rho0) / (rho0 dt^2), or
-// another) is the caller's (dynamics/PressureSource).  Unknowns: fluid and wall particles not on the free surface.
-// Free-surface neighbours enter with P = 0 (Dirichlet).  Dummy particles are
-// left out of the Laplacian: their pressure is slaved to their wall particle
-// after the solve, so leaving them out keeps the matrix symmetric (a dummy
-// term would couple row a to the wall particle's column without the
-// transposed entry) and makes the wall layer's equation a zero-flux one
-// through the dummy side.
+// another) is the caller's (dynamics/PressureSource).  Unknowns: fluid and wall particles not on
+// the free surface. Free-surface neighbours enter with P = 0 (Dirichlet).  Dummy particles are left
+// out of the Laplacian: their pressure is slaved to their wall particle after the solve, so leaving
+// them out keeps the matrix symmetric (a dummy term would couple row a to the wall particle's
+// column without the transposed entry) and makes the wall layer's equation a zero-flux one through
+// the dummy side.
 #include "kernels/SmoothingKernel.hpp"
 #include "pressure/PressureSolver.hpp"
 
@@ -70,7 +69,7 @@ private:
 
     std::size_t pinned_ = 0;
     std::vector<std::uint8_t> isPinned_;
-    std::vector<std::uint8_t> isolated_; // rows of particles coupled to nothing
+    std::vector<std::uint8_t> isolated_;  // rows of particles coupled to nothing
     std::vector<std::int32_t> unknownOf_; // particle -> unknown, -1 if none
     std::vector<std::size_t> particleOf_; // unknown -> particle
     SparseMatrix A_;

@@ -21,15 +21,15 @@ PressureSolverControls readPressureSolverControls(const Dictionary& p)
     if (p.found("preconditioner"))
     {
         c.preconditioner = p.get<std::string>("preconditioner");
-        if (std::find(type.preconditioners.begin(), type.preconditioners.end(),
-                      c.preconditioner) == type.preconditioners.end())
+        if (std::find(type.preconditioners.begin(), type.preconditioners.end(), c.preconditioner) ==
+            type.preconditioners.end())
         {
             std::string names;
             for (const std::string& n : type.preconditioners)
                 names += (names.empty() ? "" : " ") + n;
-            throw FatalError(p.location("preconditioner") + ": keyword 'preconditioner': " +
-                             c.preconditioner + " does not go with " + c.solver + "; " + c.solver +
-                             " takes (" + names + ")");
+            throw FatalError(
+                p.location("preconditioner") + ": keyword 'preconditioner': " + c.preconditioner +
+                " does not go with " + c.solver + "; " + c.solver + " takes (" + names + ")");
         }
     }
     else

@@ -23,11 +23,11 @@ ScratchCase::ScratchCase(const std::string& tutorial, const std::string& name)
     for (const fs::directory_entry& e : fs::directory_iterator(source))
     {
         const std::string name = e.path().filename().string();
-        const bool input = e.is_directory() ? (name == "constant" || name == "system" ||
-                                               name == "plot" || name == "validation")
-                                            : name.rfind("log.", 0) != 0 &&
-                                                  e.path().extension() != ".series" &&
-                                                  e.path().extension() != ".pvd";
+        const bool input =
+            e.is_directory()
+                ? (name == "constant" || name == "system" || name == "plot" || name == "validation")
+                : name.rfind("log.", 0) != 0 && e.path().extension() != ".series" &&
+                      e.path().extension() != ".pvd";
         if (input)
             fs::copy(e.path(), dir_ / name, fs::copy_options::recursive);
     }

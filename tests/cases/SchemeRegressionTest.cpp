@@ -82,8 +82,7 @@ Deviation compareStretch(const Stretch& s)
         for (std::size_t a = 0; a < p.size(); ++a)
             if (isFluid(p.type[a]) && p.id[a] % 5 == 0)
                 out << p.id[a] << ' ' << p.position[a][0] << ' ' << p.position[a][1] << ' '
-                    << p.velocity[a][0] << ' ' << p.velocity[a][1] << ' ' << p.pressure[a]
-                    << '\n';
+                    << p.velocity[a][0] << ' ' << p.velocity[a][1] << ' ' << p.pressure[a] << '\n';
         std::cout << "wrote " << referenceFile(s.tutorial) << "\n";
         return result;
     }
@@ -127,10 +126,9 @@ Deviation compareStretch(const Stretch& s)
         ++compared;
     }
     EXPECT_GT(compared, 100u);
-    std::cout << s.tutorial << (s.override.empty() ? "" : " with " + s.override) << ": "
-              << compared << " particles at t = " << last.time << ": max |dr| " << dr
-              << " dx, |du| " << du << " sqrt(gL), |dp| " << dp << " rho g L (worst position: id "
-              << worst << ")\n";
+    std::cout << s.tutorial << (s.override.empty() ? "" : " with " + s.override) << ": " << compared
+              << " particles at t = " << last.time << ": max |dr| " << dr << " dx, |du| " << du
+              << " sqrt(gL), |dp| " << dp << " rho g L (worst position: id " << worst << ")\n";
     return {dr, du, dp};
 }
 
@@ -152,7 +150,10 @@ void checkSensitive(const Stretch& s)
 }
 } // namespace
 
-TEST(SchemeRegression, DamBreakMatchesTheReference) { checkStretch({"damBreak", "0.03", 1.0}); }
+TEST(SchemeRegression, DamBreakMatchesTheReference)
+{
+    checkStretch({"damBreak", "0.03", 1.0});
+}
 
 TEST(SchemeRegression, HydrostaticTankMatchesTheReference)
 {
@@ -166,8 +167,8 @@ TEST(SchemeRegression, SolitaryWaveRunupMatchesTheReference)
 
 TEST(SchemeRegression, DamBreakIsSensitiveToTheShiftingCoefficient)
 {
-    checkSensitive({"damBreak", "0.03", 1.0,
-                    "shifting { type fickian; coefficient 0.0505; maxShift 0.2; }"});
+    checkSensitive(
+        {"damBreak", "0.03", 1.0, "shifting { type fickian; coefficient 0.0505; maxShift 0.2; }"});
 }
 
 TEST(SchemeRegression, HydrostaticTankIsSensitiveToTheSourcesDensityWeight)

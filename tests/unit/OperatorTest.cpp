@@ -8,10 +8,10 @@
 //    identity error, see KernelTest);
 //  - the summation density is rho0 and no interior particle is flagged as
 //    free surface, while the lattice's edge rows are.
+#include "TestModel.hpp"
 #include "dynamics/DensitySummation.hpp"
 #include "dynamics/FreeSurfaceDetector.hpp"
 #include "dynamics/PressureGradient.hpp"
-#include "TestModel.hpp"
 #include "dynamics/SphModel.hpp"
 #include "neighbourhood/NeighbourList.hpp"
 #include "particles/ParticleSet.hpp"

@@ -3,10 +3,10 @@
 // writes it every step in OpenFOAM's layout (case/Probes), restarts, and the
 // errors for a probe outside the domain or behind a wall and for an unknown
 // field.
+#include "case/Probes.hpp"
 #include "TestDirectory.hpp"
 #include "TestModel.hpp"
 #include "case/FunctionObject.hpp"
-#include "case/Probes.hpp"
 #include "core/FatalError.hpp"
 #include "dictionary/Dictionary.hpp"
 #include "particles/ParticleSet.hpp"
@@ -170,22 +170,24 @@ TEST(Probes, BadLocationsAndFieldsNameTheLineAndTheProbe)
     isph::test::TestDirectory dir;
     const SphModel m = isph::test::latticeModel(0.02);
     const ParticleSet p = block(0.02, m);
-    FunctionObjectContext c{dir.path(), m, p, 0, "0", std::make_pair(at(-0.1, -0.1), at(2, 2)),
-                            [](const Vector& r) { return r[1] < 0 ? std::string("wall 'bed'") : ""; }};
-    const std::string outside = errorOf(
-        "functions\n{\n  w\n  {\n    type probes;\n    fields (p);\n"
-        "    probeLocations ((0.5 0.1 0) (3 0.1 0));\n  }\n}\n",
-        c);
+    FunctionObjectContext c{
+        dir.path(), m, p, 0, "0", std::make_pair(at(-0.1, -0.1), at(2, 2)), [](const Vector& r) {
+            return r[1] < 0 ? std::string("wall 'bed'") : "";
+        }};
+    const std::string outside =
+        errorOf("functions\n{\n  w\n  {\n    type probes;\n    fields (p);\n"
+                "    probeLocations ((0.5 0.1 0) (3 0.1 0));\n  }\n}\n",
+                c);
     EXPECT_NE(outside.find("system/controlDict:8"), std::string::npos) << outside;
     EXPECT_NE(outside.find("probe 1 (3 0.1 0) lies outside the domain"), std::string::npos)
         << outside;
-    const std::string solid = errorOf(
-        "functions { w { type probes; fields (p); probeLocations ((0.5 -0.05 0)); } }", c);
+    const std::string solid =
+        errorOf("functions { w { type probes; fields (p); probeLocations ((0.5 -0.05 0)); } }", c);
     EXPECT_NE(solid.find("probe 0 (0.5 -0.05 0) lies inside the solid behind wall 'bed'"),
               std::string::npos)
         << solid;
-    const std::string field = errorOf(
-        "functions { w { type probes; fields (p T); probeLocations ((0.5 0.1 0)); } }", c);
+    const std::string field =
+        errorOf("functions { w { type probes; fields (p T); probeLocations ((0.5 0.1 0)); } }", c);
     EXPECT_NE(field.find("unknown field 'T': a probe samples (p U)"), std::string::npos) << field;
     const std::string type = errorOf("functions { w { type probe; } }", c);
     EXPECT_NE(type.find("expected one of (probes)"), std::string::npos) << type;

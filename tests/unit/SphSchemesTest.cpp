@@ -4,11 +4,11 @@
 // an unknown type or coefficient (file:line, the valid names, the nearest),
 // a preset that does not exist (the folders searched), an old flat keyword
 // (where it moved).
+#include "dynamics/SphSchemes.hpp"
 #include "TestModel.hpp"
 #include "core/FatalError.hpp"
 #include "dictionary/Dictionary.hpp"
 #include "dictionary/EtcDirectories.hpp"
-#include "dynamics/SphSchemes.hpp"
 #include "kernels/KernelModel.hpp"
 #include "pressure/PressureSolver.hpp"
 
@@ -59,8 +59,7 @@ TEST(SphSchemes, AnEmptyFileIsTheReferencePapersScheme)
 {
     const SphSchemes s = SphSchemes::read(schemesFrom(""), isph::test::latticeModel());
     EXPECT_EQ(summaryOf(s, "freeSurface"), "densityThreshold (densityRatio 0.99)");
-    EXPECT_EQ(summaryOf(s, "pressureSource"),
-              "densityInvariant (relaxation 1, nearSurface full)");
+    EXPECT_EQ(summaryOf(s, "pressureSource"), "densityInvariant (relaxation 1, nearSurface full)");
     EXPECT_EQ(summaryOf(s, "surfacePressureGradient"), "symmetric");
     EXPECT_EQ(summaryOf(s, "shifting"), "none");
     EXPECT_EQ(summaryOf(s, "wallCollision"), "none");
@@ -80,8 +79,9 @@ TEST(SphSchemes, EachModelReadsItsOwnCoefficients)
                     "wallCollision { type minimumDistance; }\n"
                     "wallShear { type slip; }\n"),
         isph::test::latticeModel());
-    EXPECT_EQ(summaryOf(s, "freeSurface"),
-              "densityAndDivergence (densityRatio 0.99, positionDivergence 1.2, gapDensityRatio 0)");
+    EXPECT_EQ(
+        summaryOf(s, "freeSurface"),
+        "densityAndDivergence (densityRatio 0.99, positionDivergence 1.2, gapDensityRatio 0)");
     EXPECT_EQ(summaryOf(s, "pressureSource"), "mixed (densityWeight 0.1, nearSurface full)");
     EXPECT_EQ(summaryOf(s, "shifting"), "fickian (coefficient 0.02, maxShift 0.2)");
     EXPECT_EQ(summaryOf(s, "wallCollision"), "minimumDistance (minDistance 0.75)");
@@ -96,8 +96,7 @@ TEST(SphSchemes, UnknownTypeNamesTheLineTheTypesAndTheNearest)
 {
     const std::string e = errorOf("\nfreeSurface { type densityThreshhold; }\n");
     EXPECT_NE(e.find("system/sphSchemes:3"), std::string::npos) << e;
-    EXPECT_NE(e.find("expected one of (densityThreshold densityAndDivergence)"),
-              std::string::npos)
+    EXPECT_NE(e.find("expected one of (densityThreshold densityAndDivergence)"), std::string::npos)
         << e;
     EXPECT_NE(e.find("did you mean 'densityThreshold'"), std::string::npos) << e;
 }
@@ -164,8 +163,9 @@ TEST(SphSchemes, PresetsSelectWhatTheySay)
     EXPECT_EQ(paper.summary, defaults.summary);
 
     const SphSchemes impact = preset("impactFlow");
-    EXPECT_EQ(summaryOf(impact, "freeSurface"),
-              "densityAndDivergence (densityRatio 0.99, positionDivergence 1.5, gapDensityRatio 0)");
+    EXPECT_EQ(
+        summaryOf(impact, "freeSurface"),
+        "densityAndDivergence (densityRatio 0.99, positionDivergence 1.5, gapDensityRatio 0)");
     EXPECT_EQ(summaryOf(impact, "pressureSource"),
               "densityInvariant (relaxation 1, nearSurface compressionOnly)");
     EXPECT_EQ(summaryOf(impact, "shifting"), "fickian (coefficient 0.05, maxShift 0.2)");
@@ -175,8 +175,8 @@ TEST(SphSchemes, PresetsSelectWhatTheySay)
               "mixed (densityWeight 0.05, nearSurface compressionOnly)");
     EXPECT_EQ(summaryOf(still, "surfacePressureGradient"), "corrected");
     EXPECT_EQ(summaryOf(still, "freeSurface"), "densityThreshold (densityRatio 0.98)");
-    const KernelModel k = readKernelModel(
-        schemesFrom("#includeEtc \"caseDicts/sphSchemes/stillWater\"\n"));
+    const KernelModel k =
+        readKernelModel(schemesFrom("#includeEtc \"caseDicts/sphSchemes/stillWater\"\n"));
     EXPECT_EQ(k.type, SmoothingKernel::Type::wendlandC2);
 
     const SphSchemes wave = preset("breakingWave");
@@ -188,11 +188,11 @@ TEST(SphSchemes, PresetsSelectWhatTheySay)
 // replaces the preset's sub-dictionary (its coefficients mean nothing to it).
 TEST(SphSchemes, EntriesAfterAPresetOverrideIt)
 {
-    const SphSchemes merged = SphSchemes::read(
-        schemesFrom("#includeEtc \"caseDicts/sphSchemes/impactFlow\"\n"
-                    "shifting { coefficient 0.02; }\n"
-                    "pressureSource { type mixed; }\n"),
-        isph::test::latticeModel());
+    const SphSchemes merged =
+        SphSchemes::read(schemesFrom("#includeEtc \"caseDicts/sphSchemes/impactFlow\"\n"
+                                     "shifting { coefficient 0.02; }\n"
+                                     "pressureSource { type mixed; }\n"),
+                         isph::test::latticeModel());
     EXPECT_EQ(summaryOf(merged, "shifting"), "fickian (coefficient 0.02, maxShift 0.2)");
     EXPECT_EQ(summaryOf(merged, "pressureSource"), "mixed (densityWeight 0.05, nearSurface full)");
 }
@@ -218,8 +218,9 @@ TEST(SphSchemes, IncludeEtcSearchesTheProjectDirFirst)
     std::ofstream(dir / "etc/caseDicts/sphSchemes/impactFlow") << "shifting { type none; }\n";
     ::setenv("ISPH_PROJECT_DIR", dir.c_str(), 1);
     const auto dirs = etcDirectories();
-    const SphSchemes s = SphSchemes::read(
-        schemesFrom("#includeEtc \"caseDicts/sphSchemes/impactFlow\"\n"), isph::test::latticeModel());
+    const SphSchemes s =
+        SphSchemes::read(schemesFrom("#includeEtc \"caseDicts/sphSchemes/impactFlow\"\n"),
+                         isph::test::latticeModel());
     ::unsetenv("ISPH_PROJECT_DIR");
     std::filesystem::remove_all(dir);
     ASSERT_FALSE(dirs.empty());
@@ -232,10 +233,9 @@ TEST(SphSchemes, IncludeEtcSearchesTheProjectDirFirst)
 TEST(PressureSolverControls, PairingErrorsNameTheLineAndWhatTheSolverTakes)
 {
     const auto p = [](const std::string& text)
-    {
-        return Dictionary::readString("p\n{\n" + text + "\n}\n", "system/sphSolution");
-    };
-    EXPECT_EQ(readPressureSolverControls(p("solver PBiCGStab;").subDict("p")).preconditioner, "DILU");
+    { return Dictionary::readString("p\n{\n" + text + "\n}\n", "system/sphSolution"); };
+    EXPECT_EQ(readPressureSolverControls(p("solver PBiCGStab;").subDict("p")).preconditioner,
+              "DILU");
     EXPECT_EQ(readPressureSolverControls(p("solver CHOLMOD;").subDict("p")).preconditioner, "none");
     try
     {

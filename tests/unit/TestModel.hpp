@@ -27,13 +27,13 @@ inline SphModel latticeModel(scalar dx = 0.02)
 // the defaults of the pressureSource family) for the particles' density and
 // free-surface flags as they are.
 inline void assemblePaperEquation(PressurePoissonEquation& ppe, const ParticleSet& particles,
-                                  const NeighbourList& neighbours, const SphModel& model,
-                                  scalar dt)
+                                  const NeighbourList& neighbours, const SphModel& model, scalar dt)
 {
     const Dictionary defaults;
     const DensityThresholdDetector surface(0.99, model.rho0);
     std::vector<scalar> source;
-    PressureSource::New(defaults, model, surface)->compute(particles, neighbours, model, dt, source);
+    PressureSource::New(defaults, model, surface)
+        ->compute(particles, neighbours, model, dt, source);
     ppe.assemble(particles, neighbours, {model.kernel, model.mass, model.eta2()}, source);
 }
 

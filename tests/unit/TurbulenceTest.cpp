@@ -1,10 +1,10 @@
 // The SPS turbulence model (dynamics/Turbulence.hpp): the eddy viscosity of
 // a uniform shear, a uniform stress exerting no force, and the errors of
 // constant/turbulenceProperties.
+#include "dynamics/Turbulence.hpp"
 #include "TestModel.hpp"
 #include "core/FatalError.hpp"
 #include "dictionary/Dictionary.hpp"
-#include "dynamics/Turbulence.hpp"
 #include "neighbourhood/NeighbourList.hpp"
 #include "particles/ParticleSet.hpp"
 
@@ -90,14 +90,15 @@ TEST(Turbulence, LaminarComputesNothing)
 
 TEST(Turbulence, BadInputNamesTheLineAndTheValidChoices)
 {
-    EXPECT_NE(errorOf("\nsimulationType RAS;").find(
-                  "constant/turbulenceProperties:3: keyword 'simulationType': expected one of "
+    EXPECT_NE(
+        errorOf("\nsimulationType RAS;")
+            .find("constant/turbulenceProperties:3: keyword 'simulationType': expected one of "
                   "(laminar LES), found 'RAS'"),
-              std::string::npos)
+        std::string::npos)
         << errorOf("\nsimulationType RAS;");
-    EXPECT_NE(errorOf("simulationType LES; LES { model Smagorinsky; }")
-                  .find("expected one of (SPS)"),
-              std::string::npos);
+    EXPECT_NE(
+        errorOf("simulationType LES; LES { model Smagorinsky; }").find("expected one of (SPS)"),
+        std::string::npos);
     EXPECT_NE(errorOf("simulationType LES; LES { model SPS; Cs 0.6; }")
                   .find("keyword 'Cs' of SPS: expected a Smagorinsky constant in (0, 0.5], found "
                         "0.6"),

@@ -57,3 +57,18 @@ add_test(NAME study.pressureSchemes
                  --out "${CMAKE_CURRENT_BINARY_DIR}/report/pressure.md")
 set_tests_properties(study.pressureSchemes PROPERTIES LABELS study TIMEOUT 3600
                      ENVIRONMENT OMP_NUM_THREADS=2)
+
+# damBreakImpact refined (issue #15: the plateau error must not grow with
+# refinement): H/dx = 40 and 80 (12 800 fluid particles, several minutes);
+# 160 (51 200, hours) with -DISPH_STUDY_LARGE=ON.
+set(refine 40,80)
+if(ISPH_STUDY_LARGE)
+  set(refine 40,80,160)
+endif()
+add_test(NAME study.impactRefinement
+         COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/pressureSchemes"
+                 --refine ${refine} --bin "${ISPH_BIN_DIR}"
+                 --work "${CMAKE_CURRENT_BINARY_DIR}/impactRefinement"
+                 --out "${CMAKE_CURRENT_BINARY_DIR}/report/impactRefinement.md")
+set_tests_properties(study.impactRefinement PROPERTIES LABELS study TIMEOUT 14400
+                     ENVIRONMENT OMP_NUM_THREADS=2)

@@ -11,9 +11,10 @@ namespace isph
 
 RunLog::RunLog(std::ostream& out, const RunControl& control, const SolverSettings& s,
                const ParticleSet& p, double startTime)
-    : out_(out), startTime_(startTime), endTime_(control.endTime),
+    : out_(out), startTime_(startTime), endTime_(control.endTime), stepTime_(startTime),
       clockStart_(std::chrono::steady_clock::now())
 {
+    pace_.record(startTime, 0);
     out_ << "Particles: " << p.count(ParticleType::fluid) << " fluid, "
          << p.count(ParticleType::wall) << " wall, " << p.count(ParticleType::dummy)
          << " dummy; spacing " << s.model.spacing << "\n"
@@ -33,6 +34,7 @@ RunLog::RunLog(std::ostream& out, const RunControl& control, const SolverSetting
 
 void RunLog::beginStep(double t, double dt, double courant, const std::string& limitedBy)
 {
+    stepTime_ = t;
     out_ << "Courant Number max: " << courant << "\n"
          << "deltaT = " << dt << "  (" << limitedBy << ")\n"
          << "Time = " << t << "\n\n";
@@ -80,16 +82,16 @@ void RunLog::endStep(const StepReport& r)
          << ", max |rho* - rho0|/rho0 = " << r.maxDensityDeviation << "\n"
          << "ExecutionTime = " << std::setprecision(4) << cpuSeconds()
          << " s  ClockTime = " << clockSeconds() << " s" << std::setprecision(6) << "\n\n";
+    pace_.record(stepTime_, clockSeconds());
 }
 
 void RunLog::written(const std::string& timeName, double t)
 {
-    const double elapsed = clockSeconds();
     const double done = t - startTime_;
+    const double left = pace_.secondsLeft(endTime_);
     out_ << "Writing time " << timeName;
-    if (done > 0 && endTime_ > t)
+    if (done > 0 && endTime_ > t && left >= 0)
     {
-        const double left = elapsed / done * (endTime_ - t);
         out_ << "  (" << std::fixed << std::setprecision(0) << 100 * done / (endTime_ - startTime_)
              << "% done, estimated time left " << left << " s)" << std::defaultfloat
              << std::setprecision(6);

@@ -1,10 +1,11 @@
 #pragma once
 // The solver's log, in OpenFOAM's style: per step the Courant number, deltaT
 // and time, the pressure solver's line, the free-surface count and the
-// density deviation; per write the time left; at the end the execution and
-// clock times.
+// density deviation; per write the time left (at the pace of the last
+// StepPace::defaultWindow steps); at the end the execution and clock times.
 #include "case/RunControl.hpp"
 #include "case/SolverSettings.hpp"
+#include "case/StepPace.hpp"
 #include "dynamics/ProjectionStep.hpp"
 
 #include <chrono>
@@ -37,6 +38,8 @@ private:
     std::ostream& out_;
     double startTime_;
     double endTime_;
+    double stepTime_ = 0; // the time the current step ends on
+    StepPace pace_;
     std::size_t escapedTotal_ = 0;
     int maxIterations_ = 0;
     long courantExceeded_ = 0;

@@ -9,6 +9,7 @@
 #include "RunLog.hpp"
 
 #include "case/Application.hpp"
+#include "case/CaseLock.hpp"
 #include "case/CaseOutput.hpp"
 #include "case/CommandLine.hpp"
 #include "case/FunctionObject.hpp"
@@ -21,6 +22,7 @@
 #include "io/ParticleFile.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <iostream>
 
 using namespace isph;
@@ -38,10 +40,33 @@ double landExactly(double t, double dt, double nextWrite, double endTime)
     }
     return t;
 }
+
+// The temporaries of writes a kill interrupted, removed before the run
+// writes anything, with a line naming them.
+void removeLeftTemporaries(const std::filesystem::path& caseDir)
+{
+    const auto removed = removeInterruptedWrites(caseDir);
+    if (removed.empty())
+        return;
+    std::cout << "Removed " << removed.size() << " temporary file"
+              << (removed.size() == 1 ? "" : "s")
+              << " of an interrupted write (a run or utility killed while writing):";
+    for (std::size_t i = 0; i < removed.size() && i < 5; ++i)
+        std::cout << " " << removed[i].lexically_relative(caseDir).string();
+    std::cout << (removed.size() > 5 ? " ..." : "") << "\n";
+}
 } // namespace
 
 int main(int argc, char* argv[])
 {
+    // The log is read while the run goes on (tail -f log.isphFoam) and after
+    // a kill: stdio's full buffering of a file held back up to 4 kB and cut
+    // lines anywhere.  Line buffering writes each line whole when it ends
+    // (std::cout and std::cerr write through stdio), so a reader sees whole
+    // lines and a killed run's log ends at the end of a line.  Before any
+    // output, as setvbuf requires.
+    std::setvbuf(stdout, nullptr, _IOLBF, BUFSIZ);
+    std::setvbuf(stderr, nullptr, _IOLBF, BUFSIZ);
     CommandLine args("isphFoam", "Incompressible SPH solver for free-surface flows (two-step "
                                  "projection, pressure Poisson equation, Shao & Gotoh).");
     args.addDictionary("system/controlDict", "time control, writing");
@@ -57,8 +82,17 @@ int main(int argc, char* argv[])
         {
             // --- Read the case ----------------------------------------------
             const auto& caseDir = args.caseDir();
+            const CaseLock lock(caseDir, std::cout);
+            removeLeftTemporaries(caseDir);
             const RunControl control = RunControl::read(caseDir, std::cerr);
             const TimeDirectory start = control.startDirectory(caseDir);
+            const std::string nothingToDo = control.nothingToDo(start);
+            if (!nothingToDo.empty())
+            {
+                std::cout << nothingToDo << "\n\nEnd\n";
+                return;
+            }
+            control.checkNoLaterTimes(caseDir, start);
             std::cout << "Reading particles from " << start.particleFile().string() << "\n";
             ParticleFile startState = readParticleFile(start.particleFile());
             const SolverSettings settings =

@@ -2,6 +2,7 @@
 
 #include "case/TimeName.hpp"
 #include "case/WriteSchedule.hpp"
+#include "core/AtomicFile.hpp"
 
 #include <algorithm>
 #include <system_error>
@@ -54,6 +55,25 @@ std::string CaseOutput::write(const ParticleFile& state)
     }
     writeTimeSeriesIndex(caseDir_, index_);
     return name;
+}
+
+std::vector<std::filesystem::path> removeInterruptedWrites(const std::filesystem::path& caseDir)
+{
+    std::vector<std::filesystem::path> removed = removeStaleTemporaries(caseDir);
+    std::error_code ec;
+    for (const auto& entry : std::filesystem::directory_iterator(caseDir, ec))
+    {
+        double value = 0;
+        std::error_code entryError;
+        if (!entry.is_directory(entryError) ||
+            !parseTimeName(entry.path().filename().string(), value))
+            continue;
+        const auto here = removeStaleTemporaries(entry.path());
+        removed.insert(removed.end(), here.begin(), here.end());
+        if (!here.empty() && std::filesystem::is_empty(entry.path(), entryError))
+            std::filesystem::remove(entry.path(), entryError);
+    }
+    return removed;
 }
 
 } // namespace isph

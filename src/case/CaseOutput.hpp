@@ -36,4 +36,13 @@ private:
     std::vector<std::pair<double, std::string>> index_; // (time, "<name>/particles.vtp")
 };
 
+// The temporaries that writes interrupted by a kill left in the case: in the
+// case folder (the series index's) and in every time-named folder, also one
+// without particles.vtp (a kill during the first write of a time leaves only
+// the temporary).  Those of live processes are kept (removeStaleTemporaries);
+// a time-named folder left empty by the removal is removed too, since the
+// interrupted write made it.  isphFoam calls this at its start, holding the
+// case lock, so no other solver writes there.  Returns the files removed.
+std::vector<std::filesystem::path> removeInterruptedWrites(const std::filesystem::path& caseDir);
+
 } // namespace isph

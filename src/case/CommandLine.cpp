@@ -91,7 +91,8 @@ void CommandLine::addBoolOption(const std::string& name, const std::string& desc
 void CommandLine::addTimeOptions()
 {
     addOption("time", "ranges",
-              "Select times: '0.1', '0.1:0.5', ':0.5', '0.5:' or a comma-separated list");
+              "Select times: '0.1', '0.1:0.5', ':0.5', '0.5:' or a comma-separated list (of the "
+              "times particles.vtp.series lists, or the time directories without it)");
     addBoolOption("latestTime", "Select the latest time only");
 }
 

@@ -60,8 +60,10 @@ public:
         return optionFound(name) ? option<T>(name) : deflt;
     }
 
-    // The times selected by -time / -latestTime (all times without them);
-    // FatalError listing the available times if none is selected.
+    // The times selected by -time / -latestTime (all times without them)
+    // among the case's times: those its series index lists, or its time
+    // directories when it has no index (listCaseTimes); FatalError listing
+    // the available times if none is selected.
     std::vector<TimeDirectory> selectedTimes() const;
 
 private:

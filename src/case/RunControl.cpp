@@ -192,4 +192,55 @@ TimeDirectory RunControl::startDirectory(const std::filesystem::path& caseDir) c
                      "'; available times: " + availableTimes(times));
 }
 
+std::string RunControl::nothingToDo(const TimeDirectory& start) const
+{
+    // The same round-off allowance as the time loop's end (WriteSchedule::endReached).
+    if (start.value < endTime - 1e-9 * std::max(1.0, std::abs(endTime)))
+    {
+        return "";
+    }
+    const std::string which = startFrom == StartFrom::latestTime  ? "the latest time "
+                              : startFrom == StartFrom::firstTime ? "the first time "
+                                                                  : "the start time ";
+    return "Nothing to do: " + which + start.name + " is at or past endTime " + number(endTime) +
+           " (" + file + "); raise endTime to continue";
+}
+
+void RunControl::checkNoLaterTimes(const std::filesystem::path& caseDir,
+                                   const TimeDirectory& start) const
+{
+    if (startFrom == StartFrom::latestTime)
+    {
+        return;
+    }
+    std::vector<TimeDirectory> later;
+    for (const auto& t : listTimeDirectories(caseDir))
+    {
+        if (t.value > start.value &&
+            std::abs(t.value - start.value) > 1e-12 * std::max(1.0, std::abs(start.value)))
+        {
+            later.push_back(t);
+        }
+    }
+    if (later.empty())
+    {
+        return;
+    }
+    const std::string keyword =
+        startFrom == StartFrom::firstTime ? "startFrom firstTime" : "startFrom startTime";
+    const std::string span =
+        later.size() == 1 ? later.front().name
+                          : "the first " + later.front().name + ", the last " + later.back().name;
+    throw FatalError(
+        keyword + " (" + file + ") starts a new run from time " + start.name + ", but case '" +
+        caseDir.string() + "' holds " + std::to_string(later.size()) + " later time director" +
+        (later.size() == 1 ? "y" : "ies") + " (" + span +
+        ") of an earlier run, which the new run's results would be mixed with.  Nothing was "
+        "deleted.  To run again from " +
+        start.name +
+        ", remove them first (./Allclean, then particleSetup again; or remove only the later "
+        "directories); to continue the earlier run from " +
+        later.back().name + ", set startFrom latestTime.");
+}
+
 } // namespace isph

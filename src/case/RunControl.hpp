@@ -98,6 +98,23 @@ struct RunControl
     // The time directory the run starts from according to startFrom;
     // FatalError listing the available times if it is not there.
     TimeDirectory startDirectory(const std::filesystem::path& caseDir) const;
+
+    // The log line of a run whose start (the latest time with startFrom
+    // latestTime, the first with firstTime) is at or past endTime, e.g.
+    // "Nothing to do: the latest time 1.2 is at or past endTime 1
+    // (system/controlDict); raise endTime to continue"; empty when there are
+    // steps to take.  isphFoam prints it and ends with exit 0, as OpenFOAM's
+    // solvers end normally on a case already run to its endTime: a script
+    // that continues a case to its end can run again without failing.
+    std::string nothingToDo(const TimeDirectory& start) const;
+
+    // A fresh run (startFrom startTime or firstTime) in a case that holds
+    // time directories later than its start would write its times among an
+    // earlier run's, and the utilities could not tell the runs apart:
+    // FatalError saying how many there are, the first and the last, and how
+    // to proceed (./Allclean, or startFrom latestTime to continue).  Nothing
+    // is deleted.  startFrom latestTime has no later times.
+    void checkNoLaterTimes(const std::filesystem::path& caseDir, const TimeDirectory& start) const;
 };
 
 } // namespace isph

@@ -1,6 +1,7 @@
 #include "case/TimeDirectories.hpp"
 
 #include "core/FatalError.hpp"
+#include "io/TimeSeriesIndex.hpp"
 
 #include <algorithm>
 #include <cctype>
@@ -242,10 +243,58 @@ std::vector<TimeDirectory> selectTimes(const std::vector<TimeDirectory>& availab
     return selected;
 }
 
+std::vector<TimeDirectory> listCaseTimes(const std::filesystem::path& caseDir, std::string* source)
+{
+    const auto index = readTimeSeriesIndex(caseDir);
+    if (!index)
+    {
+        if (source != nullptr)
+        {
+            *source = caseDir.string();
+        }
+        return listTimeDirectories(caseDir);
+    }
+    const std::string indexFile = timeSeriesIndexFile(caseDir).string();
+    if (source != nullptr)
+    {
+        *source = indexFile;
+    }
+    std::vector<TimeDirectory> times;
+    for (const auto& [time, file] : *index)
+    {
+        const std::filesystem::path relative(file);
+        const std::string name = relative.parent_path().string();
+        double value = 0;
+        if (relative.filename() != "particles.vtp" || relative.parent_path().has_parent_path() ||
+            !parseTimeName(name, value))
+        {
+            throw FatalError(indexFile + ": entry '" + file + "' (time " + std::to_string(time) +
+                             "): expected <time>/particles.vtp, the file of a time directory; "
+                             "remove the index to let the utilities read every time directory");
+        }
+        // The value of the folder's name, as listTimeDirectories gives it, so
+        // that -time selects the names the user sees.
+        TimeDirectory t{value, name, caseDir / name};
+        std::error_code ec;
+        const bool duplicate = std::any_of(times.begin(), times.end(),
+                                           [&](const TimeDirectory& o) { return o.name == name; });
+        if (!duplicate && std::filesystem::is_regular_file(t.particleFile(), ec))
+        {
+            times.push_back(std::move(t));
+        }
+    }
+    std::stable_sort(times.begin(), times.end(),
+                     [](const TimeDirectory& a, const TimeDirectory& b)
+                     { return a.value < b.value; });
+    return times;
+}
+
 std::vector<TimeDirectory> selectTimes(const std::filesystem::path& caseDir,
                                        const std::string& spec, bool latestTimeOnly)
 {
-    return selectTimes(listTimeDirectories(caseDir), spec, latestTimeOnly, caseDir.string());
+    std::string source;
+    const auto times = listCaseTimes(caseDir, &source);
+    return selectTimes(times, spec, latestTimeOnly, source);
 }
 
 } // namespace isph

@@ -1,7 +1,7 @@
 #pragma once
 // The time directories of a case: folders whose name is a number and which
-// hold a particles.vtp, and the selection of some of them for utilities with
-// OpenFOAM's options
+// hold a particles.vtp; the times of its series index; and the selection of
+// some of them for utilities with OpenFOAM's options
 //   -time '0.1'  -time '0.1:0.5'  -time ':0.5'  -time '0.5:'  -time '0,0.2:0.4'
 //   -latestTime
 #include <filesystem>
@@ -57,7 +57,19 @@ std::vector<TimeDirectory> selectTimes(const std::vector<TimeDirectory>& availab
                                        const std::string& spec, bool latestTimeOnly,
                                        const std::string& where);
 
-// Shorthand: lists the case's time directories, then selects.
+// The times a utility works on: those the case's series index
+// particles.vtp.series lists when there is one, else its time directories.
+// The index holds the run that wrote it (and the times that run started
+// from), so a time directory left by another run (an earlier, longer one, or
+// a copy) is not mixed in with it.  An entry whose particles.vtp is gone
+// (removed by hand) is left out, as a time directory without one is.
+// FatalError for an index that is not the JSON isphFoam writes, or with an
+// entry other than <time>/particles.vtp.  `source` (if given) is set to the
+// index file or the case folder, whichever was read.
+std::vector<TimeDirectory> listCaseTimes(const std::filesystem::path& caseDir,
+                                         std::string* source = nullptr);
+
+// Shorthand: lists the case's times (listCaseTimes), then selects.
 std::vector<TimeDirectory> selectTimes(const std::filesystem::path& caseDir,
                                        const std::string& spec, bool latestTimeOnly);
 

@@ -2,7 +2,11 @@
 
 #include "core/FatalError.hpp"
 
+#include <cctype>
+#include <cerrno>
+#include <csignal>
 #include <fstream>
+#include <limits>
 #include <system_error>
 #include <unistd.h>
 
@@ -26,6 +30,55 @@ void commitTemporary(const std::filesystem::path& temporary, const std::filesyst
         throw FatalError("cannot rename '" + temporary.string() + "' to '" + file.string() +
                          "': " + ec.message());
     }
+}
+
+bool isTemporaryName(const std::string& fileName, long& pid)
+{
+    const std::string marker = ".tmp.";
+    const std::size_t at = fileName.rfind(marker);
+    if (at == std::string::npos || at == 0)
+    {
+        return false;
+    }
+    const std::string digits = fileName.substr(at + marker.size());
+    if (digits.empty() || digits.size() > 18)
+    {
+        return false;
+    }
+    for (const char c : digits)
+    {
+        if (!std::isdigit(static_cast<unsigned char>(c)))
+        {
+            return false;
+        }
+    }
+    pid = std::stol(digits);
+    return true;
+}
+
+std::vector<std::filesystem::path> removeStaleTemporaries(const std::filesystem::path& folder)
+{
+    std::vector<std::filesystem::path> removed;
+    std::error_code ec;
+    for (const auto& entry : std::filesystem::directory_iterator(folder, ec))
+    {
+        long pid = 0;
+        std::error_code entryError;
+        if (!entry.is_regular_file(entryError) ||
+            !isTemporaryName(entry.path().filename().string(), pid))
+        {
+            continue;
+        }
+        const bool mine = pid == static_cast<long>(::getpid());
+        // A pid no process can have (a cast would wrap it into a process group) is gone.
+        const bool gone = pid <= 0 || pid > std::numeric_limits<pid_t>::max() ||
+                          (::kill(static_cast<pid_t>(pid), 0) != 0 && errno == ESRCH);
+        if ((mine || gone) && std::filesystem::remove(entry.path(), entryError))
+        {
+            removed.push_back(entry.path());
+        }
+    }
+    return removed;
 }
 
 void writeFileAtomically(const std::filesystem::path& file, const std::string& contents)

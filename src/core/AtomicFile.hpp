@@ -3,6 +3,7 @@
 // temporary file beside its target and is renamed over it once complete.
 #include <filesystem>
 #include <string>
+#include <vector>
 
 namespace isph
 {
@@ -16,5 +17,18 @@ std::filesystem::path temporaryPathFor(const std::filesystem::path& file);
 
 // Renames temporary onto file; throws FatalError naming both on failure.
 void commitTemporary(const std::filesystem::path& temporary, const std::filesystem::path& file);
+
+// True (and pid set) when `fileName` is a temporary of temporaryPathFor:
+// "<name>.tmp.<pid>" with a non-empty name and a decimal pid.
+bool isTemporaryName(const std::string& fileName, long& pid);
+
+// Removes from `folder` (not its sub-folders) the temporaries that a writer
+// killed between writing and renaming left behind: those whose process is
+// gone (kill(pid, 0) fails with ESRCH) or is this process (whose writes are
+// all complete when it cleans up).  A temporary of a live process is kept:
+// it may be a utility writing into the case at this moment.  (The pid is
+// this host's; a writer on another host sharing the case over NFS is not
+// told apart.)  Returns the files removed; a missing folder has none.
+std::vector<std::filesystem::path> removeStaleTemporaries(const std::filesystem::path& folder);
 
 } // namespace isph

@@ -235,8 +235,7 @@ TEST(BadInput, FlatSchemeKeywordSaysWhereItMoved)
 {
     ScratchCase c = coarseDamBreak("FlatSchemeKeyword", 0.2, 0.05);
     ASSERT_EQ(c.run("particleSetup"), 0);
-    std::ofstream(c.dir() / "system/sphSchemes", std::ios::app)
-        << "densitySourceWeight 0.5;\n";
+    std::ofstream(c.dir() / "system/sphSchemes", std::ios::app) << "densitySourceWeight 0.5;\n";
     expectSchemeError(c, "keyword 'densitySourceWeight' has moved: write pressureSource");
 }
 

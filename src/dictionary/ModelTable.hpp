@@ -67,6 +67,15 @@ public:
         return select(parent, args...).model;
     }
 
+    // The same, with what was selected in *summary (when not null), for the log.
+    std::unique_ptr<Base> New(const Dictionary& parent, std::string* summary, Args... args) const
+    {
+        Selected selected = select(parent, args...);
+        if (summary)
+            *summary = selected.summary;
+        return std::move(selected.model);
+    }
+
     Selected select(const Dictionary& parent, Args... args) const
     {
         if (!parent.found(family_))

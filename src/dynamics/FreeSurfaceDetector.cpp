@@ -66,10 +66,7 @@ const ModelTable<FreeSurfaceDetector, const SphModel&>& detectorTable()
 std::unique_ptr<FreeSurfaceDetector>
 FreeSurfaceDetector::New(const Dictionary& sphSchemes, const SphModel& model, std::string* summary)
 {
-    auto selected = detectorTable().select(sphSchemes, model);
-    if (summary)
-        *summary = selected.summary;
-    return std::move(selected.model);
+    return detectorTable().New(sphSchemes, summary, model);
 }
 
 scalar DensityAndDivergenceDetector::positionDivergence(const ParticleSet& p,

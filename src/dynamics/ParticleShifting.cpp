@@ -109,10 +109,7 @@ std::unique_ptr<ParticleShifting> ParticleShifting::New(const Dictionary& sphSch
                         "a value in (0, 1] (units of dx)", s.maxShift);
               return std::make_unique<FickianShifting>(s);
           }}});
-    auto selected = table.select(sphSchemes);
-    if (summary)
-        *summary = selected.summary;
-    return std::move(selected.model);
+    return table.New(sphSchemes, summary);
 }
 
 } // namespace isph

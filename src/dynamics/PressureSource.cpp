@@ -137,10 +137,7 @@ std::unique_ptr<PressureSource> readDensityCorrection(const Dictionary& sphSchem
          {"positionProjection",
           [](const ModelCoefficients& c, const SphModel&, const FreeSurfaceDetector& s)
               -> std::unique_ptr<PressureSource> { return densityInvariantSource(c, s); }}});
-    auto selected = table.select(sphSchemes, model, surface);
-    if (summary)
-        *summary = selected.summary;
-    return std::move(selected.model);
+    return table.New(sphSchemes, summary, model, surface);
 }
 
 std::unique_ptr<PressureSource> PressureSource::New(const Dictionary& sphSchemes,
@@ -148,10 +145,7 @@ std::unique_ptr<PressureSource> PressureSource::New(const Dictionary& sphSchemes
                                                     const FreeSurfaceDetector& surface,
                                                     std::string* summary)
 {
-    auto selected = sourceTable().select(sphSchemes, model, surface);
-    if (summary)
-        *summary = selected.summary;
-    return std::move(selected.model);
+    return sourceTable().New(sphSchemes, summary, model, surface);
 }
 
 } // namespace isph

@@ -86,10 +86,7 @@ std::unique_ptr<SurfacePressureGradient> SurfacePressureGradient::New(const Dict
          {"corrected", [](const ModelCoefficients&) -> std::unique_ptr<SurfacePressureGradient> {
               return std::make_unique<CorrectedSurfaceGradient>();
           }}});
-    auto selected = table.select(sphSchemes);
-    if (summary)
-        *summary = selected.summary;
-    return std::move(selected.model);
+    return table.New(sphSchemes, summary);
 }
 
 } // namespace isph

@@ -97,10 +97,7 @@ std::unique_ptr<WallCollision> WallCollision::New(const Dictionary& sphSchemes,
                         d);
               return std::make_unique<MinimumDistanceCollision>(d);
           }}});
-    auto selected = table.select(sphSchemes);
-    if (summary)
-        *summary = selected.summary;
-    return std::move(selected.model);
+    return table.New(sphSchemes, summary);
 }
 
 } // namespace isph

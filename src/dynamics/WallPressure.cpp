@@ -101,10 +101,7 @@ std::unique_ptr<WallPressureTreatment> WallPressureTreatment::New(const Dictiona
         {{"wallParticles", [](const ModelCoefficients&) -> std::unique_ptr<WallPressureTreatment> {
               return std::make_unique<WallParticlePressure>();
           }}});
-    auto selected = table.select(sphSchemes);
-    if (summary)
-        *summary = selected.summary;
-    return std::move(selected.model);
+    return table.New(sphSchemes, summary);
 }
 
 } // namespace isph

@@ -146,7 +146,10 @@ void solvePressure(SolverFields& f, const SphModel& model, const SphSchemes& sch
     {
         ScopedTimer timer(f.times.assembly);
         schemes.pressureSource->compute(p, f.neighbours, model, dt, f.source);
-        f.poisson.assemble(p, f.neighbours, {model.kernel, model.mass, model.eta2()}, f.source);
+        if (schemes.freeSurfacePressure)
+            schemes.freeSurfacePressure->compute(p, f.neighbours, model, f.surfaceValue);
+        f.poisson.assemble(p, f.neighbours, {model.kernel, model.mass, model.eta2()}, f.source,
+                           schemes.freeSurfacePressure ? &f.surfaceValue : nullptr);
     }
     report.unknowns = f.poisson.unknowns();
     report.pinnedUnknowns = f.poisson.pinnedUnknowns();

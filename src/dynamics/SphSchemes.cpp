@@ -61,6 +61,7 @@ const std::vector<std::string>& SphSchemes::families()
 {
     static const std::vector<std::string> list{"kernel",
                                                "freeSurface",
+                                               "freeSurfacePressure",
                                                "pressureSource",
                                                "densityCorrection",
                                                "surfacePressureGradient",
@@ -78,6 +79,8 @@ SphSchemes SphSchemes::read(const Dictionary& dict, const SphModel& model)
     std::string text;
     s.freeSurface = FreeSurfaceDetector::New(dict, model, &text);
     s.summary.emplace_back("freeSurface", text);
+    s.freeSurfacePressure = FreeSurfacePressure::New(dict, &text);
+    s.summary.emplace_back("freeSurfacePressure", text);
     s.pressureSource = PressureSource::New(dict, model, *s.freeSurface, &text);
     s.summary.emplace_back("pressureSource", text);
     s.densityCorrection = readDensityCorrection(dict, model, *s.freeSurface, &text);

@@ -4,6 +4,7 @@
 // coefficients):
 //   kernel                   kernels/KernelModel.hpp (read first: SphModel needs it)
 //   freeSurface              FreeSurfaceDetector.hpp
+//   freeSurfacePressure      FreeSurfacePressure.hpp
 //   pressureSource           PressureSource.hpp
 //   densityCorrection        DensityCorrection.hpp
 //   surfacePressureGradient  SurfacePressureGradient.hpp
@@ -16,6 +17,7 @@
 // reference paper's choice or "none", which costs nothing.
 #include "dynamics/DensityCorrection.hpp"
 #include "dynamics/FreeSurfaceDetector.hpp"
+#include "dynamics/FreeSurfacePressure.hpp"
 #include "dynamics/ParticleShifting.hpp"
 #include "dynamics/PressureSource.hpp"
 #include "dynamics/SurfacePressureGradient.hpp"
@@ -37,6 +39,7 @@ struct SphModel;
 struct SphSchemes
 {
     std::unique_ptr<FreeSurfaceDetector> freeSurface;
+    std::unique_ptr<FreeSurfacePressure> freeSurfacePressure; // null: zero
     std::unique_ptr<PressureSource> pressureSource;
     std::unique_ptr<PressureSource> densityCorrection; // null: none
     std::unique_ptr<SurfacePressureGradient> surfacePressureGradient;

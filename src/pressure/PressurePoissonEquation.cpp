@@ -11,7 +11,8 @@ namespace isph
 
 void PressurePoissonEquation::assemble(const ParticleSet& p, const NeighbourList& nl,
                                        const LaplacianCoefficients& laplacian,
-                                       const std::vector<scalar>& sourceOf)
+                                       const std::vector<scalar>& sourceOf,
+                                       const std::vector<scalar>* surfaceValue)
 {
     const std::size_t n = p.size();
     const auto dummy = static_cast<std::uint8_t>(ParticleType::dummy);
@@ -60,6 +61,11 @@ void PressurePoissonEquation::assemble(const ParticleSet& p, const NeighbourList
     x_.resize(static_cast<Eigen::Index>(m));
     std::vector<std::uint8_t> touchesSurface(m, 0);
     isolated_.assign(m, 0);
+    if (surfaceValue)
+        surfaceValue_ = *surfaceValue;
+    else
+        surfaceValue_.clear();
+    const bool dirichletValues = !surfaceValue_.empty();
 #pragma omp parallel for schedule(static)
     for (std::size_t k = 0; k < m; ++k)
     {
@@ -67,6 +73,7 @@ void PressurePoissonEquation::assemble(const ParticleSet& p, const NeighbourList
         int pos = outer[k];
         int diagonalPos = -1;
         scalar diagonal = 0;
+        scalar dirichlet = 0; // sum over free-surface neighbours of c_ab P_b
         for (const std::int32_t* it = nl.begin(a); it != nl.end(a); ++it)
         {
             const auto b = static_cast<std::size_t>(*it);
@@ -85,7 +92,9 @@ void PressurePoissonEquation::assemble(const ParticleSet& p, const NeighbourList
             if (col < 0)
             {
                 touchesSurface[k] = 1;
-                continue; // free-surface neighbour: P_b = 0 adds nothing to b
+                if (dirichletValues)
+                    dirichlet += c * surfaceValue_[b];
+                continue; // free-surface neighbour: its known P_b moves to the right
             }
             if (diagonalPos < 0 && static_cast<std::size_t>(col) > k)
             {
@@ -104,7 +113,7 @@ void PressurePoissonEquation::assemble(const ParticleSet& p, const NeighbourList
         // pressure: pin it to P = 0 rather than leave a zero row.
         const bool isolated = !(diagonal > 0);
         value[diagonalPos] = isolated ? 1 : diagonal;
-        b_[static_cast<Eigen::Index>(k)] = isolated ? 0 : sourceOf[a];
+        b_[static_cast<Eigen::Index>(k)] = isolated ? 0 : sourceOf[a] + dirichlet;
         x_[static_cast<Eigen::Index>(k)] = p.pressure[a];
         if (isolated)
         {
@@ -168,6 +177,7 @@ void PressurePoissonEquation::setSource(const std::vector<scalar>& sourceOf)
         b_[static_cast<Eigen::Index>(k)] = zero ? 0 : sourceOf[particleOf_[k]];
     }
     x_.setZero(static_cast<Eigen::Index>(m));
+    surfaceValue_.clear(); // the second equation's surface is at 0
 }
 
 void PressurePoissonEquation::distribute(ParticleSet& p) const
@@ -180,7 +190,7 @@ void PressurePoissonEquation::distribute(ParticleSet& p) const
         if (p.type[i] == dummy)
             continue;
         const std::int32_t k = unknownOf_[i];
-        p.pressure[i] = k >= 0 ? x_[k] : 0;
+        p.pressure[i] = k >= 0 ? x_[k] : (surfaceValue_.empty() ? 0 : surfaceValue_[i]);
         if (k >= 0 && isPinned_[static_cast<std::size_t>(k)])
         {
             p.pressure[i] = 0;

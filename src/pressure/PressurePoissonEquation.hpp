@@ -39,8 +39,12 @@ public:
     // from cell-sorted particles).  The initial guess is the particles'
     // current pressure (the previous step's solution).  sourceOf[a] is s_a
     // of particle a (read for the unknowns only).
+    // surfaceValue (optional): the Dirichlet value of each free-surface
+    // particle (0 when null); it enters the right-hand side of the rows that
+    // see the particle, and distribute() gives it to the particle.
     void assemble(const ParticleSet& particles, const NeighbourList& neighbours,
-                  const LaplacianCoefficients& laplacian, const std::vector<scalar>& sourceOf);
+                  const LaplacianCoefficients& laplacian, const std::vector<scalar>& sourceOf,
+                  const std::vector<scalar>* surfaceValue = nullptr);
 
     // A second right-hand side on the same matrix (the same particles and
     // free surface): b from sourceOf, rows pinned or isolated in assemble()
@@ -69,7 +73,8 @@ private:
 
     std::size_t pinned_ = 0;
     std::vector<std::uint8_t> isPinned_;
-    std::vector<std::uint8_t> isolated_;  // rows of particles coupled to nothing
+    std::vector<std::uint8_t> isolated_; // rows of particles coupled to nothing
+    std::vector<scalar> surfaceValue_;   // Dirichlet values (empty: all 0)
     std::vector<std::int32_t> unknownOf_; // particle -> unknown, -1 if none
     std::vector<std::size_t> particleOf_; // unknown -> particle
     SparseMatrix A_;

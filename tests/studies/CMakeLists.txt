@@ -72,3 +72,13 @@ add_test(NAME study.impactRefinement
                  --out "${CMAKE_CURRENT_BINARY_DIR}/report/impactRefinement.md")
 set_tests_properties(study.impactRefinement PROPERTIES LABELS study TIMEOUT 14400
                      ENVIRONMENT OMP_NUM_THREADS=2)
+
+# The solitary wave with the SPS model and water's viscosity, per bed
+# treatment (issue #16): three runs of the tutorial, about 8 minutes each on
+# two idle threads.
+add_test(NAME study.solitaryTurbulence
+         COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/solitaryTurbulence" --bin "${ISPH_BIN_DIR}"
+                 --work "${CMAKE_CURRENT_BINARY_DIR}/solitaryTurbulence"
+                 --out "${CMAKE_CURRENT_BINARY_DIR}/report/solitaryTurbulence.md")
+set_tests_properties(study.solitaryTurbulence PROPERTIES LABELS study TIMEOUT 7200
+                     ENVIRONMENT OMP_NUM_THREADS=2)

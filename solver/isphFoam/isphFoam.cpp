@@ -13,6 +13,7 @@
 #include "case/CaseOutput.hpp"
 #include "case/CommandLine.hpp"
 #include "case/FunctionObject.hpp"
+#include "case/MemoryGuard.hpp"
 #include "case/RunControl.hpp"
 #include "case/SolverSettings.hpp"
 #include "case/WriteSchedule.hpp"
@@ -95,6 +96,8 @@ int main(int argc, char* argv[])
             control.checkNoLaterTimes(caseDir, start);
             std::cout << "Reading particles from " << start.particleFile().string() << "\n";
             ParticleFile startState = readParticleFile(start.particleFile());
+            checkMemoryFor(startState.particles.size(), availableMemoryBytes(),
+                           start.particleFile().string());
             const SolverSettings settings =
                 readSolverSettings(caseDir, startState.particles.spacing, std::cerr);
             if (control.maxDensityChange > 0 && !control.adjustTimeStep)

@@ -4,6 +4,7 @@
 // behind the time-left estimate.
 #include "case/CaseLock.hpp"
 #include "case/CaseOutput.hpp"
+#include "case/MemoryGuard.hpp"
 #include "case/CommandLine.hpp"
 #include "case/RunControl.hpp"
 #include "case/StepPace.hpp"
@@ -352,4 +353,26 @@ TEST(StepPace, TimeLeftFollowsTheRecentSteps)
     two.record(2, 11);
     two.record(3, 12);
     EXPECT_NEAR(two.secondsLeft(4), 1, 1e-12);
+}
+
+// isphFoam's memory guard: a case larger than the available memory is
+// refused with both figures and the file; an unknown available memory (0)
+// passes.
+TEST(MemoryGuard, RefusesACaseLargerThanTheAvailableMemory)
+{
+    EXPECT_NO_THROW(isph::checkMemoryFor(10000, 1e9, "0/particles.vtp"));
+    EXPECT_NO_THROW(isph::checkMemoryFor(10000000, 0, "0/particles.vtp"));
+    try
+    {
+        isph::checkMemoryFor(10000000, 2e9, "0/particles.vtp");
+        FAIL() << "no error";
+    }
+    catch (const isph::FatalError& e)
+    {
+        const std::string m = e.what();
+        EXPECT_NE(m.find("0/particles.vtp: 10000000 particles need about 10.5 GB"), std::string::npos)
+            << m;
+        EXPECT_NE(m.find("more than the 2 GB this machine has available"), std::string::npos) << m;
+    }
+    EXPECT_GT(isph::availableMemoryBytes(), 0);
 }

@@ -58,6 +58,9 @@ CommandLine::CommandLine(std::string programName, std::string description)
     : programName_(std::move(programName)), description_(std::move(description))
 {
     addOption("case", "dir", "Case directory (default: the current directory)");
+    addOption("threads", "n",
+              "OpenMP threads (default: OMP_NUM_THREADS, else one per core); they wait "
+              "passively unless OMP_WAIT_POLICY is set");
 }
 
 void CommandLine::addOption(const std::string& name, const std::string& argName,
@@ -171,6 +174,16 @@ bool CommandLine::parse(const std::vector<std::string>& args, std::ostream& out)
     if (optionFound("time") && optionFound("latestTime"))
     {
         throw FatalError("options '-time' and '-latestTime' exclude each other (see -help)");
+    }
+    if (optionFound("threads"))
+    {
+        const std::string& text = found_.at("threads");
+        char* end = nullptr;
+        const long n = std::strtol(text.c_str(), &end, 10);
+        if (text.empty() || *end != '\0' || n < 1 || n > 1024)
+            throw FatalError("option '-threads': expected a whole number of threads in [1, 1024], "
+                             "found '" + text + "' (see -help)");
+        omp_set_num_threads(static_cast<int>(n));
     }
     if (optionFound("case"))
     {

@@ -4,6 +4,7 @@
 #include "TestDirectory.hpp"
 
 #include <gtest/gtest.h>
+#include <omp.h>
 
 #include <algorithm>
 #include <filesystem>
@@ -196,4 +197,30 @@ TEST(CommandLine, BannerIsShortAndComplete)
     }
     EXPECT_NE(text.find(c.path().string()), std::string::npos) << text;
     EXPECT_LE(std::count(text.begin(), text.end(), '\n'), 14);
+}
+
+// -threads N sets the OpenMP team of every program; a bad count is an error.
+TEST(CommandLine, ThreadsOptionSetsTheTeamAndRejectsBadCounts)
+{
+    const int before = omp_get_max_threads();
+    isph::CommandLine a("prog", "test");
+    std::ostringstream out;
+    ASSERT_TRUE(a.parse(std::vector<std::string>{"-threads", "3"}, out));
+    EXPECT_EQ(omp_get_max_threads(), 3);
+    omp_set_num_threads(before);
+    for (const char* bad : {"0", "-2", "two", "1.5", "5000"})
+    {
+        isph::CommandLine b("prog", "test");
+        try
+        {
+            b.parse(std::vector<std::string>{"-threads", bad}, out);
+            ADD_FAILURE() << bad;
+        }
+        catch (const isph::FatalError& e)
+        {
+            EXPECT_NE(std::string(e.what()).find("option '-threads': expected a whole number"),
+                      std::string::npos)
+                << e.what();
+        }
+    }
 }

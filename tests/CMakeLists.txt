@@ -29,3 +29,11 @@ add_subdirectory(install)
 add_subdirectory(validation)
 add_subdirectory(studies)
 add_subdirectory(stress)
+
+# libFuzzer targets for the dictionary parser and the particle-file reader
+# (label "fuzz"), only in a clang build folder of their own: see
+# tests/fuzz/CMakeLists.txt.
+option(ISPH_FUZZ "Build the libFuzzer targets of tests/fuzz (needs clang++)" OFF)
+if(ISPH_FUZZ)
+  add_subdirectory(fuzz)
+endif()

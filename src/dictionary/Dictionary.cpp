@@ -245,9 +245,10 @@ template <> struct Convert<double>
 template <class I> I toInteger(const DictValue& v, const Where& w, const char* expected)
 {
     const double x = v.number;
-    if (v.kind != DictValue::Kind::number || std::floor(x) != x ||
-        x < static_cast<double>(std::numeric_limits<I>::min()) ||
-        x > static_cast<double>(std::numeric_limits<I>::max()))
+    // [min, -min): both bounds are powers of two, exact as doubles (max is
+    // not for a 64-bit I: it rounds up to 2^63, which does not fit).
+    const double lowest = static_cast<double>(std::numeric_limits<I>::min());
+    if (v.kind != DictValue::Kind::number || std::floor(x) != x || x < lowest || x >= -lowest)
     {
         w.fail(v, expected);
     }

@@ -23,6 +23,14 @@ using Kind = Token::Kind;
 namespace
 {
 
+// Deeper nesting than any real dictionary has; each level is a recursion of
+// the parser (and of every walk over the result), so the limit keeps a small
+// input from overflowing the stack.
+constexpr int maxNesting = 128;
+// What N{...} and $name may copy in all: a few such copies inside one another
+// grow exponentially, a real dictionary copies a few kilobytes.
+constexpr std::size_t maxCopiedBytes = std::size_t(16) << 20;
+
 bool isPunct(char c)
 {
     return std::strchr("{}()[];", c) != nullptr && c != '\0';
@@ -393,7 +401,9 @@ void DictionaryParser::parseEntry(Dictionary& dict, const Token& keyword)
         sub->file_ = file_;
         context_.scopes.push_back(sub.get());
         ++depth_;
+        openNesting(open.line, "{");
         parseEntries(*sub, true, open.line);
+        closeNesting();
         --depth_;
         context_.scopes.pop_back();
         if (included_ && depth_ == 0 && keyword.text == "FoamFile")
@@ -484,14 +494,18 @@ void DictionaryParser::parseValue(std::vector<DictValue>& out, bool inList)
             {
                 failEof("{", open.line);
             }
+            openNesting(open.line, "{");
             parseValue(one, true);
+            closeNesting();
             if (!isPunct(peek(), "}") || one.size() != 1)
             {
                 fail(open.line, "a uniform list " + t.text + "{...} holds exactly one value");
             }
             next();
+            const auto count = static_cast<std::size_t>(t.number);
+            charge(t.line, count * sizeOf(one.front()), "the uniform list " + t.text + "{...}");
             v.kind = DictValue::Kind::list;
-            v.items.assign(static_cast<std::size_t>(t.number), one.front());
+            v.items.assign(count, one.front());
             out.push_back(std::move(v));
             return;
         }
@@ -523,6 +537,12 @@ void DictionaryParser::parseValue(std::vector<DictValue>& out, bool inList)
         {
             fail(t.line, "'$" + t.text + "' is a sub-dictionary and cannot be used as a value");
         }
+        std::size_t bytes = 0;
+        for (const DictValue& x : e->values)
+        {
+            bytes += sizeOf(x);
+        }
+        charge(t.line, bytes, "'$" + t.text + "'");
         std::vector<DictValue> copy = e->values;
         for (DictValue& x : copy)
         {
@@ -557,6 +577,7 @@ DictValue DictionaryParser::parseList(int openLine)
     v.kind = DictValue::Kind::list;
     v.line = openLine;
     const std::string opened = "the list '(' opened at line " + std::to_string(openLine);
+    openNesting(openLine, "(");
     for (;;)
     {
         const Token& t = peek();
@@ -569,6 +590,7 @@ DictValue DictionaryParser::parseList(int openLine)
             if (t.text == ")")
             {
                 next();
+                closeNesting();
                 return v;
             }
             if (t.text == "}" || t.text == "]")
@@ -647,6 +669,55 @@ const DictEntry* DictionaryParser::lookUp(const std::string& name) const
     return nullptr;
 }
 
+void DictionaryParser::openNesting(int line, const char* bracket)
+{
+    if (++context_.nesting > maxNesting)
+    {
+        fail(line, std::string("'") + bracket + "' nested more than " +
+                       std::to_string(maxNesting) +
+                       " deep (lists, sub-dictionaries and uniform lists N{...} together)");
+    }
+}
+
+void DictionaryParser::charge(int line, std::size_t bytes, const std::string& what)
+{
+    if (bytes > maxCopiedBytes || context_.copied + bytes > maxCopiedBytes)
+    {
+        fail(line, what + " would take the values copied by N{...} and $name past " +
+                       std::to_string(maxCopiedBytes >> 20) +
+                       " MiB (copies inside copies grow exponentially)");
+    }
+    context_.copied += bytes;
+}
+
+std::size_t DictionaryParser::sizeOf(const DictValue& value)
+{
+    std::size_t bytes = sizeof(DictValue) + value.text.size();
+    for (const DictValue& item : value.items)
+    {
+        bytes += sizeOf(item);
+    }
+    return bytes;
+}
+
+std::size_t DictionaryParser::sizeOf(const Dictionary& dict)
+{
+    std::size_t bytes = sizeof(Dictionary) + dict.name_.size();
+    for (const DictEntry& e : dict.entries_)
+    {
+        bytes += sizeof(DictEntry) + e.keyword.size();
+        for (const DictValue& v : e.values)
+        {
+            bytes += sizeOf(v);
+        }
+        if (e.dict)
+        {
+            bytes += sizeOf(*e.dict);
+        }
+    }
+    return bytes;
+}
+
 void DictionaryParser::copyDictionary(Dictionary& dict, const Token& variable)
 {
     const DictEntry* e = lookUp(variable.text);
@@ -660,6 +731,7 @@ void DictionaryParser::copyDictionary(Dictionary& dict, const Token& variable)
         fail(variable.line,
              "'$" + variable.text + "' is not a sub-dictionary, so it cannot be copied into one");
     }
+    charge(variable.line, sizeOf(*e->dict), "'$" + variable.text + "'");
     // Copy first: adding to `dict` may move the entry `e` points at.
     const std::shared_ptr<Dictionary> copy = deepCopy(*e->dict, dict.name_);
     for (const DictEntry& entry : copy->entries_)
@@ -703,6 +775,11 @@ void DictionaryParser::parseDirective(Dictionary& dict, const Token& directive)
             fail(directive.line, "#remove: expected a keyword or a list of keywords");
         }
         parseValue(names, false);
+        if (names.empty())
+        {
+            fail(directive.line, "#remove: expected a keyword or a list of keywords, found an "
+                                 "empty value");
+        }
         std::vector<DictValue> flat =
             names.front().kind == DictValue::Kind::list ? names.front().items : names;
         for (const DictValue& n : flat)

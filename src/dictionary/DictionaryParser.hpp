@@ -57,6 +57,8 @@ private:
     {
         std::vector<IncludeFrame> chain;
         std::vector<Dictionary*> scopes;
+        int nesting = 0;          // open lists, sub-dictionaries and N{...}, across #include
+        std::size_t copied = 0;   // estimated bytes that N{...} and $name copies made
     };
 
     DictionaryParser(std::vector<Token> tokens, std::string file, std::filesystem::path baseDir,
@@ -82,6 +84,14 @@ private:
     DictValue parseList(int openLine);
     DictValue parseDimensions(int openLine);
     const DictEntry* lookUp(const std::string& name) const;
+    // Bounds on what a few bytes of input can make the parser do: nesting
+    // (each level is a recursion) and the values copied by N{...} and $name
+    // (which can double at each step).  FatalError past either.
+    void openNesting(int line, const char* bracket);
+    void closeNesting() { --context_.nesting; }
+    void charge(int line, std::size_t bytes, const std::string& what);
+    static std::size_t sizeOf(const DictValue& value);
+    static std::size_t sizeOf(const Dictionary& dict);
 
     std::vector<Token> tokens_;
     std::size_t pos_ = 0;

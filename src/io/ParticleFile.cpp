@@ -16,15 +16,25 @@
 #include <vtkSmartPointer.h>
 #include <vtkTypeInt64Array.h>
 #include <vtkUnsignedCharArray.h>
+#include <vtkXMLDataElement.h>
+#include <vtkXMLDataParser.h>
 #include <vtkXMLPolyDataReader.h>
 #include <vtkXMLPolyDataWriter.h>
 
+#include <algorithm>
+#include <cctype>
+#include <cerrno>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
+#include <fstream>
+#include <new>
 #include <optional>
 #include <set>
 #include <sstream>
+#include <stdexcept>
 #include <system_error>
 
 namespace isph
@@ -386,6 +396,422 @@ label toLabel(double value)
     return static_cast<label>(std::llround(value));
 }
 
+// ---------------------------------------------------------------------------
+// What a file declares, checked against its size before VTK reads it.  VTK's
+// XML reader allocates what the XML and the binary headers declare before it
+// reads the data: arrays of NumberOfPoints x NumberOfComponents values, and
+// for compressed binary data the blocks each header names.  A damaged file
+// of a few bytes can so ask for terabytes.  A file holds at most about 1100
+// bytes of data per byte (zlib's limit is 1032:1, LZ4's 255:1), so whatever
+// declares more than that is damaged: FatalError before anything is allocated.
+// ---------------------------------------------------------------------------
+
+constexpr std::uint64_t maxExpansion = 1100;
+
+std::uint64_t saturatingProduct(std::uint64_t a, std::uint64_t b)
+{
+    if (a != 0 && b > UINT64_MAX / a)
+    {
+        return UINT64_MAX;
+    }
+    return a * b;
+}
+
+std::uint64_t saturatingSum(std::uint64_t a, std::uint64_t b)
+{
+    return b > UINT64_MAX - a ? UINT64_MAX : a + b;
+}
+
+// A non-negative integer attribute; `fallback` when absent or not one (VTK
+// then reports it, or uses its own default).
+std::uint64_t countAttribute(vtkXMLDataElement* e, const char* name, std::uint64_t fallback)
+{
+    const char* text = e->GetAttribute(name);
+    if (text == nullptr)
+    {
+        return fallback;
+    }
+    while (*text == ' ')
+    {
+        ++text;
+    }
+    if (*text < '0' || *text > '9')
+    {
+        return fallback;
+    }
+    errno = 0;
+    char* end = nullptr;
+    const unsigned long long value = std::strtoull(text, &end, 10);
+    return errno == ERANGE ? UINT64_MAX : static_cast<std::uint64_t>(value);
+}
+
+// The array types VTK's XML reader knows; it dereferences the null array it
+// makes of any other type (VTK 9.1), so the check rejects them first.
+bool knownType(const char* type)
+{
+    static const std::set<std::string> known{"Int8",   "UInt8",   "Char",    "Int16",  "UInt16",
+                                             "Int32",  "UInt32",  "Int64",   "UInt64", "Float32",
+                                             "Float64", "String", "Bit",     "IdType"};
+    return type != nullptr && known.count(type) != 0;
+}
+
+std::uint64_t wordSizeOf(const char* type)
+{
+    if (type == nullptr)
+    {
+        return 8;
+    }
+    const std::string t(type);
+    if (t == "Int8" || t == "UInt8" || t == "Char" || t == "Bit" || t == "String")
+    {
+        return 1;
+    }
+    if (t == "Int16" || t == "UInt16")
+    {
+        return 2;
+    }
+    if (t == "Int32" || t == "UInt32" || t == "Float32")
+    {
+        return 4;
+    }
+    return 8;
+}
+
+bool isName(vtkXMLDataElement* e, const char* name)
+{
+    return e != nullptr && e->GetName() != nullptr && std::strcmp(e->GetName(), name) == 0;
+}
+
+class DeclaredSizes
+{
+public:
+    DeclaredSizes(const std::filesystem::path& file, std::uint64_t fileSize,
+                  vtkXMLDataParser* parser)
+        : file_(file), fileSize_(fileSize), in_(file, std::ios::binary), parser_(parser)
+    {
+        budget_ = saturatingSum(saturatingProduct(fileSize, maxExpansion), 1 << 20);
+    }
+
+    void check()
+    {
+        vtkXMLDataElement* root = parser_ != nullptr ? parser_->GetRootElement() : nullptr;
+        if (root == nullptr)
+        {
+            return; // VTK has reported why
+        }
+        const char* order = root->GetAttribute("byte_order");
+        bigEndian_ = order != nullptr && std::strcmp(order, "BigEndian") == 0;
+        const char* header = root->GetAttribute("header_type");
+        headerWord_ = header != nullptr && std::strcmp(header, "UInt64") == 0 ? 8 : 4;
+        const char* compressor = root->GetAttribute("compressor");
+        compressed_ = compressor != nullptr && *compressor != '\0';
+        for (int i = 0; i < root->GetNumberOfNestedElements(); ++i)
+        {
+            vtkXMLDataElement* e = root->GetNestedElement(i);
+            if (isName(e, "AppendedData"))
+            {
+                const char* encoding = e->GetAttribute("encoding");
+                appendedBase64_ = encoding == nullptr || std::strcmp(encoding, "raw") != 0;
+            }
+        }
+        for (int i = 0; i < root->GetNumberOfNestedElements(); ++i)
+        {
+            vtkXMLDataElement* data = root->GetNestedElement(i);
+            if (!isName(data, "PolyData"))
+            {
+                continue;
+            }
+            std::uint64_t points = 0;
+            std::uint64_t cells = 0;
+            for (int j = 0; j < data->GetNumberOfNestedElements(); ++j)
+            {
+                vtkXMLDataElement* piece = data->GetNestedElement(j);
+                if (isName(piece, "Piece"))
+                {
+                    points = saturatingSum(points, countAttribute(piece, "NumberOfPoints", 0));
+                    for (const char* kind :
+                         {"NumberOfVerts", "NumberOfLines", "NumberOfStrips", "NumberOfPolys"})
+                    {
+                        cells = saturatingSum(cells, countAttribute(piece, kind, 0));
+                    }
+                }
+            }
+            // Every array as if it had the whole output's tuples: VTK sizes
+            // the output's arrays by the sum over the pieces.
+            for (int j = 0; j < data->GetNumberOfNestedElements(); ++j)
+            {
+                vtkXMLDataElement* part = data->GetNestedElement(j);
+                if (isName(part, "FieldData"))
+                {
+                    arrays(part, std::nullopt);
+                }
+                else if (isName(part, "Piece"))
+                {
+                    for (int k = 0; k < part->GetNumberOfNestedElements(); ++k)
+                    {
+                        vtkXMLDataElement* group = part->GetNestedElement(k);
+                        if (isName(group, "PointData") || isName(group, "Points"))
+                        {
+                            arrays(group, points);
+                        }
+                        else if (isName(group, "CellData"))
+                        {
+                            arrays(group, cells);
+                        }
+                        else if (isName(group, "FieldData"))
+                        {
+                            arrays(group, std::nullopt);
+                        }
+                        else
+                        {
+                            // Verts, Lines, Strips, Polys: offsets have a
+                            // tuple a cell; the connectivity's length is data.
+                            arrays(group, cells);
+                        }
+                    }
+                }
+            }
+            if (saturatingProduct(points, 3) > budget_)
+            {
+                fail("declares " + std::to_string(points) + " points");
+            }
+        }
+    }
+
+private:
+    [[noreturn]] void damaged(const std::string& what) const
+    {
+        throw FatalError("cannot read particle file '" + file_.string() + "': " + what +
+                         " (the file is damaged)");
+    }
+
+    [[noreturn]] void fail(const std::string& what) const
+    {
+        throw FatalError("cannot read particle file '" + file_.string() + "': it " + what +
+                         ", more than a file of " + std::to_string(fileSize_) +
+                         " bytes can hold (the file is damaged)");
+    }
+
+    // tuples: the group's (points or cells), or none for field data, whose
+    // arrays say NumberOfTuples.
+    void arrays(vtkXMLDataElement* group, std::optional<std::uint64_t> tuples)
+    {
+        for (int i = 0; i < group->GetNumberOfNestedElements(); ++i)
+        {
+            vtkXMLDataElement* a = group->GetNestedElement(i);
+            const char* name = a->GetAttribute("Name");
+            const std::string label = "array '" + std::string(name != nullptr ? name : "") + "'";
+            // VTK (9.1) dereferences the null array it makes of anything else.
+            if (!isName(a, "DataArray") && !isName(a, "Array"))
+            {
+                damaged(std::string("its ") + group->GetName() + " holds an element <" +
+                        (a->GetName() != nullptr ? a->GetName() : "") + ">, not a <DataArray>");
+            }
+            if (!knownType(a->GetAttribute("type")))
+            {
+                const char* type = a->GetAttribute("type");
+                damaged("its " + label + " has the type '" + (type != nullptr ? type : "") +
+                        "', not one of VTK's (Float64, Int64, UInt8, ...)");
+            }
+            const std::uint64_t components =
+                std::max<std::uint64_t>(1, countAttribute(a, "NumberOfComponents", 1));
+            const bool connectivity = name != nullptr && std::strcmp(name, "connectivity") == 0;
+            if (!connectivity)
+            {
+                const std::uint64_t n = tuples ? *tuples : countAttribute(a, "NumberOfTuples", 0);
+                const std::uint64_t bytes =
+                    saturatingProduct(saturatingProduct(n, components), wordSizeOf(a->GetAttribute("type")));
+                declared_ = saturatingSum(declared_, bytes);
+                if (bytes > budget_ || declared_ > budget_)
+                {
+                    fail("declares " + label + " of " + std::to_string(n) + " tuples of " +
+                         std::to_string(components) + " components (" +
+                         (declared_ == UINT64_MAX ? std::string("more than 2^64")
+                                                  : std::to_string(declared_)) +
+                         " bytes of arrays in all)");
+                }
+            }
+            if (compressed_)
+            {
+                compressionHeader(a, label);
+            }
+        }
+    }
+
+    // The header of compressed binary data: the number of blocks, the block
+    // size, the last block's size, then each block's compressed size.
+    void compressionHeader(vtkXMLDataElement* a, const std::string& label)
+    {
+        const char* format = a->GetAttribute("format");
+        if (format == nullptr)
+        {
+            return;
+        }
+        std::int64_t position = 0;
+        bool base64 = true;
+        if (std::strcmp(format, "appended") == 0)
+        {
+            const std::uint64_t offset = countAttribute(a, "offset", UINT64_MAX);
+            const std::int64_t start = parser_->GetAppendedDataPosition();
+            if (offset == UINT64_MAX || start <= 0 || offset >= fileSize_)
+            {
+                return; // VTK reports a bad offset
+            }
+            position = start + static_cast<std::int64_t>(offset);
+            base64 = appendedBase64_;
+        }
+        else if (std::strcmp(format, "binary") == 0)
+        {
+            // Inline: after the tag's '>' and white space, as VTK looks for it.
+            in_.clear();
+            in_.seekg(a->GetXMLByteIndex());
+            char c = 0;
+            while (in_.get(c) && c != '>')
+            {
+            }
+            while (in_.get(c) && std::isspace(static_cast<unsigned char>(c)))
+            {
+            }
+            if (!in_)
+            {
+                return;
+            }
+            position = static_cast<std::int64_t>(in_.tellg()) - 1;
+        }
+        else
+        {
+            return; // ascii
+        }
+        std::vector<std::uint64_t> words;
+        if (!readWords(position, 3, base64, words))
+        {
+            return; // too short: VTK reports it
+        }
+        const std::uint64_t blocks = words[0];
+        const std::uint64_t blockSize = words[1];
+        const std::uint64_t lastSize = words[2];
+        // VTK (9.1) sums the blocks to (blocks - 1) x blockSize + lastSize,
+        // negative for no block or a last block longer than a block, and then
+        // reads a block that is not there.
+        if ((blocks == 0 && lastSize != 0) || lastSize > blockSize)
+        {
+            damaged("its " + label + " has a compression header of " + std::to_string(blocks) +
+                    " blocks of " + std::to_string(blockSize) + " bytes, the last of " +
+                    std::to_string(lastSize));
+        }
+        const std::uint64_t left = fileSize_ - static_cast<std::uint64_t>(position);
+        const std::uint64_t headerBytes =
+            saturatingProduct(saturatingSum(blocks, 3), headerWord_);
+        if ((base64 ? saturatingProduct(headerBytes / 3, 4) : headerBytes) > left)
+        {
+            fail("declares " + label + " in " + std::to_string(blocks) + " compressed blocks");
+        }
+        if (!readWords(position, static_cast<std::size_t>(blocks + 3), base64, words))
+        {
+            return;
+        }
+        std::uint64_t total = 0;
+        for (std::uint64_t b = 0; b < blocks; ++b)
+        {
+            const std::uint64_t compressedSize = words[3 + b];
+            total = saturatingSum(total, compressedSize);
+            const bool last = b + 1 == blocks && lastSize != 0;
+            const std::uint64_t size = last ? lastSize : blockSize;
+            if (compressedSize > left || total > left ||
+                size > saturatingSum(saturatingProduct(compressedSize, maxExpansion), 1024))
+            {
+                fail("declares " + label + " with a compressed block of " +
+                     std::to_string(compressedSize) + " bytes holding " + std::to_string(size));
+            }
+        }
+    }
+
+    // `count` header words at `position`, raw or base64 (VTK encodes the
+    // header as one base64 run); false when the file is too short or the
+    // text is not base64.
+    bool readWords(std::int64_t position, std::size_t count, bool base64,
+                   std::vector<std::uint64_t>& words)
+    {
+        const std::size_t bytes = count * headerWord_;
+        std::string raw;
+        in_.clear();
+        in_.seekg(position);
+        if (base64)
+        {
+            const std::size_t chars = (bytes + 2) / 3 * 4;
+            std::string text(chars, '\0');
+            if (!in_.read(text.data(), static_cast<std::streamsize>(chars)))
+            {
+                return false;
+            }
+            for (std::size_t i = 0; i < chars; i += 4)
+            {
+                std::uint32_t group = 0;
+                int pad = 0;
+                for (std::size_t k = 0; k < 4; ++k)
+                {
+                    const char c = text[i + k];
+                    int v = 0;
+                    if (c >= 'A' && c <= 'Z')
+                        v = c - 'A';
+                    else if (c >= 'a' && c <= 'z')
+                        v = c - 'a' + 26;
+                    else if (c >= '0' && c <= '9')
+                        v = c - '0' + 52;
+                    else if (c == '+')
+                        v = 62;
+                    else if (c == '/')
+                        v = 63;
+                    else if (c == '=')
+                        ++pad;
+                    else
+                        return false;
+                    group = (group << 6) | static_cast<std::uint32_t>(v);
+                }
+                for (int k = 0; k < 3 - pad; ++k)
+                {
+                    raw += static_cast<char>((group >> (16 - 8 * k)) & 0xff);
+                }
+            }
+            if (raw.size() < bytes)
+            {
+                return false;
+            }
+        }
+        else
+        {
+            raw.assign(bytes, '\0');
+            if (!in_.read(raw.data(), static_cast<std::streamsize>(bytes)))
+            {
+                return false;
+            }
+        }
+        words.assign(count, 0);
+        for (std::size_t w = 0; w < count; ++w)
+        {
+            std::uint64_t value = 0;
+            for (std::size_t k = 0; k < headerWord_; ++k)
+            {
+                const std::size_t byte = bigEndian_ ? k : headerWord_ - 1 - k;
+                value = (value << 8) | static_cast<unsigned char>(raw[w * headerWord_ + byte]);
+            }
+            words[w] = value;
+        }
+        return true;
+    }
+
+    const std::filesystem::path& file_;
+    std::uint64_t fileSize_;
+    std::ifstream in_;
+    vtkXMLDataParser* parser_;
+    std::uint64_t budget_ = 0;
+    std::uint64_t declared_ = 0;
+    bool bigEndian_ = false;
+    std::size_t headerWord_ = 4;
+    bool compressed_ = false;
+    bool appendedBase64_ = true;
+};
+
 } // namespace
 
 void writeParticleFile(const std::filesystem::path& file, const ParticleFile& data,
@@ -459,7 +885,37 @@ ParticleFile readParticleFile(const std::filesystem::path& file)
                          "': not a VTK XML polydata (.vtp) file");
     }
     reader->SetFileName(file.string().c_str());
-    reader->Update();
+    const auto readFailed = [&file](const char* why) {
+        return FatalError("cannot read particle file '" + file.string() + "': " + why +
+                          " (the file is damaged)");
+    };
+    try
+    {
+        // The XML parsed on its own first and its sizes checked: the reader
+        // reads arrays already while it gathers its information (field data
+        // such as TimeValue), so the check comes before the reader runs.
+        {
+            vtkNew<MessageCollector> ignored; // the reader reports the same
+            vtkNew<vtkXMLDataParser> parser;
+            observe(parser, ignored);
+            std::ifstream xml(file, std::ios::binary);
+            parser->SetStream(&xml);
+            if (parser->Parse() != 0)
+            {
+                const std::uint64_t size = std::filesystem::file_size(file, ec);
+                DeclaredSizes(file, ec ? 0 : size, parser).check();
+            }
+        }
+        reader->Update();
+    }
+    catch (const std::bad_alloc&)
+    {
+        throw readFailed("its sizes ask for more memory than there is");
+    }
+    catch (const std::length_error&)
+    {
+        throw readFailed("its sizes ask for more memory than there is");
+    }
     vtkPolyData* poly = reader->GetOutput();
     if (collector->errors > 0 || poly == nullptr)
     {

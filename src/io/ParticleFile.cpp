@@ -615,6 +615,12 @@ private:
             }
             const std::uint64_t components =
                 std::max<std::uint64_t>(1, countAttribute(a, "NumberOfComponents", 1));
+            // Points have 3 components; VTK (9.1) leaks on any other number.
+            if (isName(group, "Points") && components != 3)
+            {
+                damaged("its Points array has " + std::to_string(components) +
+                        " components, not 3");
+            }
             const bool connectivity = name != nullptr && std::strcmp(name, "connectivity") == 0;
             if (!connectivity)
             {
@@ -642,26 +648,33 @@ private:
     // size, the last block's size, then each block's compressed size.
     void compressionHeader(vtkXMLDataElement* a, const std::string& label)
     {
-        const char* format = a->GetAttribute("format");
-        if (format == nullptr)
-        {
-            return;
-        }
+        // Where VTK (9.1) reads the data: appended when the array has an
+        // offset attribute (whatever its format says, and from the file's
+        // start when there is no AppendedData), else inline, binary only for
+        // format "binary"; the offset read as a stream reads it.
         std::int64_t position = 0;
         bool base64 = true;
-        if (std::strcmp(format, "appended") == 0)
+        std::int64_t offset = 0;
+        const char* offsetText = a->GetAttribute("offset");
+        std::istringstream offsetStream(offsetText != nullptr ? offsetText : "");
+        if (offsetText != nullptr && (offsetStream >> offset))
         {
-            const std::uint64_t offset = countAttribute(a, "offset", UINT64_MAX);
-            const std::int64_t start = parser_->GetAppendedDataPosition();
-            if (offset == UINT64_MAX || start <= 0 || offset >= fileSize_)
+            const std::int64_t start = std::max<std::int64_t>(0, parser_->GetAppendedDataPosition());
+            if ((offset < 0 && -offset > start) ||
+                (offset > 0 && static_cast<std::uint64_t>(offset) >= fileSize_))
             {
-                return; // VTK reports a bad offset
+                return; // VTK cannot seek there
             }
-            position = start + static_cast<std::int64_t>(offset);
+            position = start + offset;
             base64 = appendedBase64_;
         }
-        else if (std::strcmp(format, "binary") == 0)
+        else
         {
+            const char* format = a->GetAttribute("format");
+            if (format == nullptr || std::strcmp(format, "binary") != 0)
+            {
+                return; // ascii
+            }
             // Inline: after the tag's '>' and white space, as VTK looks for it.
             in_.clear();
             in_.seekg(a->GetXMLByteIndex());
@@ -678,9 +691,9 @@ private:
             }
             position = static_cast<std::int64_t>(in_.tellg()) - 1;
         }
-        else
+        if (position < 0 || static_cast<std::uint64_t>(position) >= fileSize_)
         {
-            return; // ascii
+            return;
         }
         std::vector<std::uint64_t> words;
         if (!readWords(position, 3, base64, words))

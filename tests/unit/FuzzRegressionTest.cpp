@@ -281,6 +281,13 @@ TEST(FuzzRegression, ParticleFileSizesPastWhatTheFileHoldsAreAFatalError)
                           "its FieldData holds an element <DataArryay>, not a <DataArray>"));
     EXPECT_TRUE(hasSubstr(read(readBytes(regressions / "crash-b83c72df51af73325fdd0ab5918ee1ce61cf1cd1")),
                           "its array 'TimeValue' has the type 'Int3264'"));
+    // format="app" with an offset: VTK reads appended data whenever there is
+    // an offset, so the check does too (the header asked for 2^64 bytes).
+    EXPECT_TRUE(hasSubstr(read(readBytes(regressions / "crash-716f90a0dba67de0ea5be2c413db5879ca87f164")),
+                          "its array 'wallId' has a compression header of 1 blocks"));
+    // Points without NumberOfComponents="3": VTK failed and leaked.
+    EXPECT_TRUE(hasSubstr(read(readBytes(regressions / "leak-165351cec3d9cf46d2a5e97548431a994dc3c5bc")),
+                          "its Points array has 1 components, not 3"));
     // The number of blocks in the first array's header (appended raw data,
     // UInt64 header: the first 8 bytes after '_').
     std::string blocks = binary;

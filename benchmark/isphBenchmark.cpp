@@ -41,16 +41,43 @@ struct Options
     double endTime = 0; // > 0: also run the first size from t = 0 to endTime
     std::string solver;
     std::string preconditioner;
+    fs::path csv; // non-empty: also write the rows there (benchmark/report reads them)
 };
 
-std::vector<double> parseList(const std::string& text)
+double parseNumber(const std::string& option, const std::string& text)
+{
+    std::size_t used = 0;
+    double value = 0;
+    try
+    {
+        value = std::stod(text, &used);
+    }
+    catch (const std::exception&)
+    {
+        used = 0;
+    }
+    if (used == 0 || used != text.size() || !std::isfinite(value))
+        throw FatalError("option " + option + ": expected a number, found '" + text + "'");
+    return value;
+}
+
+std::vector<double> parseList(const std::string& option, const std::string& text)
 {
     std::vector<double> out;
     std::stringstream s(text);
     std::string item;
     while (std::getline(s, item, ','))
-        out.push_back(std::stod(item));
+        out.push_back(parseNumber(option, item));
     return out;
+}
+
+int parseCount(const std::string& option, const std::string& text)
+{
+    const double v = parseNumber(option, text);
+    if (v != std::floor(v) || v < 0 || v > 1e7)
+        throw FatalError("option " + option + ": expected a whole number from 0 to 1e7, found '" +
+                         text + "'");
+    return static_cast<int>(v);
 }
 
 void usage()
@@ -58,12 +85,13 @@ void usage()
     std::cout
         << "Usage: isphBenchmark [-case dir] [-sizes 5000,20000,80000] [-threads 1,2]\n"
            "                     [-steps 50] [-warmup 5] [-repeats 3] [-endTime T]\n"
-           "                     [-solver PCG] [-preconditioner DIC]\n"
+           "                     [-solver PCG] [-preconditioner DIC] [-csv file]\n"
            "Generates the dam break of -case (tutorials/damBreak) with the fluid particle\n"
            "counts of -sizes (only the spacing changes, dx = 0.02 sqrt(5000/N)), runs\n"
            "-warmup steps, then times -steps steps from t = 0, -repeats times (median),\n"
            "with each thread count.  -endTime T also runs the first size to t = T with\n"
-           "the largest thread count.  -solver/-preconditioner override system/sphSolution.\n";
+           "the largest thread count.  -solver/-preconditioner override system/sphSolution.\n"
+           "-csv file also writes the rows (and the -endTime run) as comma-separated values.\n";
 }
 
 Options parse(int argc, char* argv[])
@@ -83,26 +111,34 @@ Options parse(int argc, char* argv[])
         if (a == "-case")
             o.caseDir = v;
         else if (a == "-sizes")
-            o.sizes = parseList(v);
+            o.sizes = parseList(a, v);
         else if (a == "-threads")
-            o.threads = parseList(v);
+            o.threads = parseList(a, v);
         else if (a == "-steps")
-            o.steps = std::stoi(v);
+            o.steps = parseCount(a, v);
         else if (a == "-warmup")
-            o.warmup = std::stoi(v);
+            o.warmup = parseCount(a, v);
         else if (a == "-repeats")
-            o.repeats = std::stoi(v);
+            o.repeats = parseCount(a, v);
         else if (a == "-endTime")
-            o.endTime = std::stod(v);
+            o.endTime = parseNumber(a, v);
         else if (a == "-solver")
             o.solver = v;
         else if (a == "-preconditioner")
             o.preconditioner = v;
+        else if (a == "-csv")
+            o.csv = v;
         else
             throw FatalError("unknown option " + a + " (see -help)");
     }
-    if (o.steps < 1 || o.repeats < 1 || o.warmup < 0 || o.sizes.empty() || o.threads.empty())
-        throw FatalError("expected -steps >= 1, -repeats >= 1, -warmup >= 0 and non-empty lists");
+    if (o.steps < 1 || o.repeats < 1 || o.sizes.empty() || o.threads.empty())
+        throw FatalError("expected -steps >= 1, -repeats >= 1 and non-empty lists");
+    for (double t : o.threads)
+        if (t < 1 || t > 1024 || t != std::floor(t))
+            throw FatalError("option -threads: expected whole numbers from 1 to 1024");
+    for (double n : o.sizes)
+        if (n < 100 || n != std::floor(n)) // the particle generator bounds the upper end
+            throw FatalError("option -sizes: expected whole numbers of fluid particles >= 100");
     return o;
 }
 
@@ -260,6 +296,39 @@ struct Row
     double rssPerParticle = 0;
 };
 
+// The rows as comma-separated values, written to a temporary file and renamed,
+// so that a reader never sees half a table.  kind: "steps" for the timed
+// windows, "endTime" for the run to -endTime (its ms/step is a mean).
+void writeCsv(const fs::path& file, const std::string& solver, const std::vector<Row>& rows,
+              const Row* endRun, double endSimulated, int endSteps, double endWall)
+{
+    const fs::path tmp = file.string() + ".tmp";
+    std::FILE* out = std::fopen(tmp.c_str(), "w");
+    if (!out)
+        throw FatalError("cannot write " + tmp.string());
+    std::fprintf(out, "kind,solver,fluid,particles,threads,ms_per_step,ms_per_step_min,"
+                      "neighbours_ms,sweeps_ms,assembly_ms,solve_ms,iterations,"
+                      "bytes_per_particle_containers,bytes_per_particle_rss,"
+                      "simulated_s,steps,wall_s\n");
+    auto line = [&](const char* kind, const Row& r, double simulated, int steps, double wall)
+    {
+        std::fprintf(out, "%s,%s,%zu,%zu,%d,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%d,%.6g\n",
+                     kind, solver.c_str(), r.fluid, r.particles, r.threads, 1e3 * r.perStep,
+                     1e3 * r.perStepMin, 1e3 * r.neighbours, 1e3 * r.sweeps, 1e3 * r.assembly,
+                     1e3 * r.solve, r.iterations, r.bytesPerParticle, r.rssPerParticle, simulated,
+                     steps, wall);
+    };
+    for (const Row& r : rows)
+        line("steps", r, 0, 0, 0);
+    if (endRun)
+        line("endTime", *endRun, endSimulated, endSteps, endWall);
+    const bool ok = std::fflush(out) == 0 && !std::ferror(out);
+    std::fclose(out);
+    if (!ok)
+        throw FatalError("cannot write " + tmp.string());
+    fs::rename(tmp, file);
+}
+
 } // namespace
 
 int main(int argc, char* argv[])
@@ -378,6 +447,9 @@ int main(int argc, char* argv[])
                                     a.perStep / b.perStep, a.solve / b.solve);
         }
 
+        Row endRow;
+        double endSimulated = 0, endWall = 0;
+        int endSteps = 0;
         if (o.endTime > 0)
         {
             const int threadCount = static_cast<int>(o.threads.back());
@@ -395,7 +467,26 @@ int main(int argc, char* argv[])
                         1e3 * res.times.assembly / std::max(res.steps, 1),
                         1e3 * res.times.solve / std::max(res.steps, 1),
                         static_cast<double>(res.iterations) / std::max(res.steps, 1));
+            const double n = std::max(res.steps, 1);
+            endRow.fluid = s.fluid;
+            endRow.particles = s.particles.size();
+            endRow.threads = threadCount;
+            endRow.perStep = endRow.perStepMin = res.wall / n;
+            endRow.neighbours = res.times.neighbours / n;
+            endRow.sweeps = res.times.sweeps / n;
+            endRow.assembly = res.times.assembly / n;
+            endRow.solve = res.times.solve / n;
+            endRow.iterations = static_cast<double>(res.iterations) / n;
+            endRow.bytesPerParticle = res.bytes / static_cast<double>(res.particles);
+            endSimulated = res.simulated;
+            endSteps = res.steps;
+            endWall = res.wall;
+            if (!res.failure.empty())
+                throw FatalError("the run to -endTime failed: " + res.failure);
         }
+        if (!o.csv.empty())
+            writeCsv(o.csv, solverName, rows, o.endTime > 0 ? &endRow : nullptr, endSimulated,
+                     endSteps, endWall);
         return 0;
     }
     catch (const std::exception& e)

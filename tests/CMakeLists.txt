@@ -37,3 +37,15 @@ option(ISPH_FUZZ "Build the libFuzzer targets of tests/fuzz (needs clang++)" OFF
 if(ISPH_FUZZ)
   add_subdirectory(fuzz)
 endif()
+
+# benchmark/report in its quick mode, so that the script that writes
+# benchmark/measurements.md keeps working (its numbers are not checked: a
+# timing is measured by the benchmark, never asserted by a test).
+find_package(Python3 COMPONENTS Interpreter REQUIRED)
+add_test(NAME BenchmarkReport.QuickRunWritesEveryTable
+         COMMAND ${CMAKE_COMMAND} -DPYTHON=${Python3_EXECUTABLE}
+                 -DREPORT=${PROJECT_SOURCE_DIR}/benchmark/report -DBIN=${ISPH_BIN_DIR}
+                 -DWORK=${CMAKE_CURRENT_BINARY_DIR}/benchmarkReport
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/benchmarkReport.cmake)
+set_tests_properties(BenchmarkReport.QuickRunWritesEveryTable PROPERTIES LABELS benchmark
+                     TIMEOUT 600)

@@ -13,9 +13,10 @@ foreach(expected
     "## The tutorial's pressure solver: PCG blockMIC0"
     "## The aggregation multigrid preconditioner"
     "## The whole dam break"
-    "## On a loaded machine"
-    "| passive (the default) |"
-    "| active (spinning) |"
+    "## Waiting threads"
+    "| as it is | passive (the default) |"
+    "| + 1 busy | passive, GOMP_SPINCOUNT=10000 |"
+    "| + 1 busy | active (spinning) |"
     "cost-per-step exponent, 2 threads"
     "speed-up of 2 threads over 1")
   string(FIND "${report}" "${expected}" at)

@@ -312,11 +312,11 @@ void writeCsv(const fs::path& file, const std::string& solver, const std::vector
                       "simulated_s,steps,wall_s\n");
     auto line = [&](const char* kind, const Row& r, double simulated, int steps, double wall)
     {
-        std::fprintf(out, "%s,%s,%zu,%zu,%d,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%d,%.6g\n",
-                     kind, solver.c_str(), r.fluid, r.particles, r.threads, 1e3 * r.perStep,
-                     1e3 * r.perStepMin, 1e3 * r.neighbours, 1e3 * r.sweeps, 1e3 * r.assembly,
-                     1e3 * r.solve, r.iterations, r.bytesPerParticle, r.rssPerParticle, simulated,
-                     steps, wall);
+        std::fprintf(
+            out, "%s,%s,%zu,%zu,%d,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%d,%.6g\n",
+            kind, solver.c_str(), r.fluid, r.particles, r.threads, 1e3 * r.perStep,
+            1e3 * r.perStepMin, 1e3 * r.neighbours, 1e3 * r.sweeps, 1e3 * r.assembly, 1e3 * r.solve,
+            r.iterations, r.bytesPerParticle, r.rssPerParticle, simulated, steps, wall);
     };
     for (const Row& r : rows)
         line("steps", r, 0, 0, 0);

@@ -110,8 +110,9 @@ int main(int argc, char* argv[])
             WriteSchedule schedule(control, t);
             CaseOutput output(caseDir, control, t);
             RunLog log(std::cout, control, settings, driver.particles(), t);
-            FunctionObjectContext context{caseDir, settings.model, driver.particles(), t,
-                                          start.name, {}, wallBehindTest(caseDir)};
+            FunctionObjectContext context{
+                caseDir, settings.model,         driver.particles(), t, start.name,
+                {},      wallBehindTest(caseDir)};
             if (settings.domain)
                 context.domain = std::make_pair(settings.domain->min, settings.domain->max);
             const auto functions =
@@ -124,8 +125,7 @@ int main(int argc, char* argv[])
             const auto stopWithError = [&](const ParticleFile& lastGood, const std::string& cause)
             {
                 if (lastGood.time > output.lastWriteTime())
-                    std::cout << "Wrote the last good state to " << output.write(lastGood)
-                              << "\n";
+                    std::cout << "Wrote the last good state to " << output.write(lastGood) << "\n";
                 else
                     std::cout << "The last good state, time " << lastGood.time
                               << ", is already written\n";
@@ -142,8 +142,9 @@ int main(int argc, char* argv[])
                 const TimeStepChoice choice = driver.choose(t);
                 const double dt = schedule.adjustDeltaT(t, choice.deltaT);
                 if (!(dt >= TimeStepSettings{}.minDeltaT))
-                    stopWithError(driver.state(t, dt), "the time step collapsed to " + std::to_string(dt) +
-                                         " s (limited by " + choice.limitedBy + ")");
+                    stopWithError(driver.state(t, dt), "the time step collapsed to " +
+                                                           std::to_string(dt) + " s (limited by " +
+                                                           choice.limitedBy + ")");
                 const double stepStart = t;
                 ++step;
                 t = landExactly(t + dt, dt, schedule.nextWriteTime(stepStart), control.endTime);

@@ -182,7 +182,8 @@ bool CommandLine::parse(const std::vector<std::string>& args, std::ostream& out)
         const long n = std::strtol(text.c_str(), &end, 10);
         if (text.empty() || *end != '\0' || n < 1 || n > 1024)
             throw FatalError("option '-threads': expected a whole number of threads in [1, 1024], "
-                             "found '" + text + "' (see -help)");
+                             "found '" +
+                             text + "' (see -help)");
         omp_set_num_threads(static_cast<int>(n));
     }
     if (optionFound("case"))

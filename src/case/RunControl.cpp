@@ -43,9 +43,9 @@ std::string availableTimes(const std::vector<TimeDirectory>& times)
 const std::set<std::string>& RunControl::knownKeywords()
 {
     static const std::set<std::string> keys{
-        "application",     "startFrom",       "startTime",      "stopAt",     "endTime",
-        "deltaT",          "writeControl",    "writeInterval",  "purgeWrite", "writeFormat",
-        "writePrecision",  "timePrecision",   "adjustTimeStep", "maxCo",      "maxDeltaT",
+        "application",     "startFrom",        "startTime",      "stopAt",     "endTime",
+        "deltaT",          "writeControl",     "writeInterval",  "purgeWrite", "writeFormat",
+        "writePrecision",  "timePrecision",    "adjustTimeStep", "maxCo",      "maxDeltaT",
         "maxEnergyGrowth", "maxDensityChange", "functions"};
     return keys;
 }

@@ -34,7 +34,7 @@ struct DictValue
     };
     Kind kind = Kind::word;
     double number = 0;
-    std::string text; // word/string text; for a number, the text as written
+    std::string text;             // word/string text; for a number, the text as written
     std::vector<DictValue> items; // list items or dimension exponents
     int line = 0;
 
@@ -72,8 +72,8 @@ public:
     // Keywords in file order (FoamFile header excluded).
     std::vector<std::string> keywords() const;
 
-    const DictEntry& entry(const std::string& keyword) const; // FatalError if missing
-    const Dictionary& subDict(const std::string& keyword) const;  // FatalError if missing/not a dict
+    const DictEntry& entry(const std::string& keyword) const;    // FatalError if missing
+    const Dictionary& subDict(const std::string& keyword) const; // FatalError if missing/not a dict
     // "file:line" of the keyword, for callers' own messages.
     std::string location(const std::string& keyword) const;
 
@@ -88,7 +88,8 @@ public:
 
     // A word that must be one of the allowed values (error lists them).
     std::string getWord(const std::string& keyword, const std::vector<std::string>& allowed) const;
-    std::string getWordOrDefault(const std::string& keyword, const std::vector<std::string>& allowed,
+    std::string getWordOrDefault(const std::string& keyword,
+                                 const std::vector<std::string>& allowed,
                                  const std::string& deflt) const;
 
     // Warns (to `out`) once for each keyword not in `known`, with the nearest

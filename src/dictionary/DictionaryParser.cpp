@@ -673,8 +673,7 @@ void DictionaryParser::openNesting(int line, const char* bracket)
 {
     if (++context_.nesting > maxNesting)
     {
-        fail(line, std::string("'") + bracket + "' nested more than " +
-                       std::to_string(maxNesting) +
+        fail(line, std::string("'") + bracket + "' nested more than " + std::to_string(maxNesting) +
                        " deep (lists, sub-dictionaries and uniform lists N{...} together)");
     }
 }
@@ -798,8 +797,9 @@ void DictionaryParser::parseDirective(Dictionary& dict, const Token& directive)
     }
     else
     {
-        fail(directive.line, "unknown or unsupported directive '" + directive.text +
-                                 "' (supported: #include, #includeIfPresent, #includeEtc, #inputMode, #remove)");
+        fail(directive.line,
+             "unknown or unsupported directive '" + directive.text +
+                 "' (supported: #include, #includeIfPresent, #includeEtc, #inputMode, #remove)");
     }
 }
 
@@ -841,11 +841,11 @@ void DictionaryParser::parseIncludeEtc(Dictionary& dict, const Token& directive)
             available += (available.empty() ? "" : " ") + n;
         break;
     }
-    fail(directive.line, "#includeEtc: '" + name.text + "' is in none of the etc folders (" +
-                             (searched.empty() ? std::string("none found") : searched) + ")" +
-                             (available.empty() ? std::string()
-                                                : "; " + folder.string() + " holds (" +
-                                                      available + ")"));
+    fail(directive.line,
+         "#includeEtc: '" + name.text + "' is in none of the etc folders (" +
+             (searched.empty() ? std::string("none found") : searched) + ")" +
+             (available.empty() ? std::string()
+                                : "; " + folder.string() + " holds (" + available + ")"));
 }
 
 void DictionaryParser::parseInclude(Dictionary& dict, const Token& directive, bool optional)
@@ -864,8 +864,8 @@ void DictionaryParser::parseInclude(Dictionary& dict, const Token& directive, bo
     includeFile(dict, directive, path, optional);
 }
 
-void DictionaryParser::includeFile(Dictionary& dict, const Token& directive,
-                                   const fs::path& path, bool optional)
+void DictionaryParser::includeFile(Dictionary& dict, const Token& directive, const fs::path& path,
+                                   bool optional)
 {
     const std::string display = path.string();
 

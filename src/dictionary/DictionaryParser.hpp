@@ -57,8 +57,8 @@ private:
     {
         std::vector<IncludeFrame> chain;
         std::vector<Dictionary*> scopes;
-        int nesting = 0;          // open lists, sub-dictionaries and N{...}, across #include
-        std::size_t copied = 0;   // estimated bytes that N{...} and $name copies made
+        int nesting = 0;        // open lists, sub-dictionaries and N{...}, across #include
+        std::size_t copied = 0; // estimated bytes that N{...} and $name copies made
     };
 
     DictionaryParser(std::vector<Token> tokens, std::string file, std::filesystem::path baseDir,

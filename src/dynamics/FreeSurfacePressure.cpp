@@ -46,8 +46,8 @@ public:
             if (!(norm > 0))
                 continue;
             const Vector outward = -inward / norm;
-            value[a] = model.rho0 * std::max<scalar>(0, -model.g.dot(outward)) * depth_ *
-                       model.spacing;
+            value[a] =
+                model.rho0 * std::max<scalar>(0, -model.g.dot(outward)) * depth_ * model.spacing;
         }
     }
 
@@ -61,13 +61,13 @@ std::unique_ptr<FreeSurfacePressure> FreeSurfacePressure::New(const Dictionary& 
 {
     static const ModelTable<FreeSurfacePressure> table(
         "freeSurfacePressure", "zero",
-        {{"zero", [](const ModelCoefficients&) -> std::unique_ptr<FreeSurfacePressure>
-          { return nullptr; }},
-         {"hydrostaticOffset", [](const ModelCoefficients& c) -> std::unique_ptr<FreeSurfacePressure>
+        {{"zero",
+          [](const ModelCoefficients&) -> std::unique_ptr<FreeSurfacePressure> { return nullptr; }},
+         {"hydrostaticOffset",
+          [](const ModelCoefficients& c) -> std::unique_ptr<FreeSurfacePressure>
           {
               const scalar depth = c.get<double>("depth", 0.5);
-              c.require(depth > 0 && depth <= 1, "depth", "a value in (0, 1] (units of dx)",
-                        depth);
+              c.require(depth > 0 && depth <= 1, "depth", "a value in (0, 1] (units of dx)", depth);
               return std::make_unique<HydrostaticOffset>(depth);
           }}});
     return table.New(sphSchemes, summary);

@@ -44,7 +44,7 @@ struct SolverFields
     std::vector<scalar> source;             // the Poisson equation's source, per particle
     std::vector<Vector> positionCorrection; // dr / dt^2 of the density correction (if any)
     std::vector<scalar> savedPressure;      // the velocity projection's, during the correction
-    std::vector<scalar> surfaceValue; // Dirichlet values (freeSurfacePressure)
+    std::vector<scalar> surfaceValue;       // Dirichlet values (freeSurfacePressure)
     std::vector<scalar> nut;                // eddy viscosity (a turbulence model on)
     NeighbourList neighbours;
     WallPressure wallPressure;

@@ -59,16 +59,11 @@ void checkKeywords(const Dictionary& dict)
 
 const std::vector<std::string>& SphSchemes::families()
 {
-    static const std::vector<std::string> list{"kernel",
-                                               "freeSurface",
-                                               "freeSurfacePressure",
-                                               "pressureSource",
-                                               "densityCorrection",
-                                               "surfacePressureGradient",
-                                               "wallPressure",
-                                               "wallShear",
-                                               "shifting",
-                                               "wallCollision"};
+    static const std::vector<std::string> list{
+        "kernel",         "freeSurface",       "freeSurfacePressure",
+        "pressureSource", "densityCorrection", "surfacePressureGradient",
+        "wallPressure",   "wallShear",         "shifting",
+        "wallCollision"};
     return list;
 }
 

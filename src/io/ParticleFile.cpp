@@ -449,9 +449,9 @@ std::uint64_t countAttribute(vtkXMLDataElement* e, const char* name, std::uint64
 // makes of any other type (VTK 9.1), so the check rejects them first.
 bool knownType(const char* type)
 {
-    static const std::set<std::string> known{"Int8",   "UInt8",   "Char",    "Int16",  "UInt16",
-                                             "Int32",  "UInt32",  "Int64",   "UInt64", "Float32",
-                                             "Float64", "String", "Bit",     "IdType"};
+    static const std::set<std::string> known{"Int8",    "UInt8",  "Char",  "Int16",  "UInt16",
+                                             "Int32",   "UInt32", "Int64", "UInt64", "Float32",
+                                             "Float64", "String", "Bit",   "IdType"};
     return type != nullptr && known.count(type) != 0;
 }
 
@@ -625,8 +625,8 @@ private:
             if (!connectivity)
             {
                 const std::uint64_t n = tuples ? *tuples : countAttribute(a, "NumberOfTuples", 0);
-                const std::uint64_t bytes =
-                    saturatingProduct(saturatingProduct(n, components), wordSizeOf(a->GetAttribute("type")));
+                const std::uint64_t bytes = saturatingProduct(saturatingProduct(n, components),
+                                                              wordSizeOf(a->GetAttribute("type")));
                 declared_ = saturatingSum(declared_, bytes);
                 if (bytes > budget_ || declared_ > budget_)
                 {
@@ -659,7 +659,8 @@ private:
         std::istringstream offsetStream(offsetText != nullptr ? offsetText : "");
         if (offsetText != nullptr && (offsetStream >> offset))
         {
-            const std::int64_t start = std::max<std::int64_t>(0, parser_->GetAppendedDataPosition());
+            const std::int64_t start =
+                std::max<std::int64_t>(0, parser_->GetAppendedDataPosition());
             if ((offset < 0 && -offset > start) ||
                 (offset > 0 && static_cast<std::uint64_t>(offset) >= fileSize_))
             {
@@ -713,8 +714,7 @@ private:
                     std::to_string(lastSize));
         }
         const std::uint64_t left = fileSize_ - static_cast<std::uint64_t>(position);
-        const std::uint64_t headerBytes =
-            saturatingProduct(saturatingSum(blocks, 3), headerWord_);
+        const std::uint64_t headerBytes = saturatingProduct(saturatingSum(blocks, 3), headerWord_);
         if ((base64 ? saturatingProduct(headerBytes / 3, 4) : headerBytes) > left)
         {
             fail("declares " + label + " in " + std::to_string(blocks) + " compressed blocks");
@@ -898,7 +898,8 @@ ParticleFile readParticleFile(const std::filesystem::path& file)
                          "': not a VTK XML polydata (.vtp) file");
     }
     reader->SetFileName(file.string().c_str());
-    const auto readFailed = [&file](const char* why) {
+    const auto readFailed = [&file](const char* why)
+    {
         return FatalError("cannot read particle file '" + file.string() + "': " + why +
                           " (the file is damaged)");
     };

@@ -94,8 +94,8 @@ std::size_t ParticleSet::count(ParticleType t) const
 void ParticleSet::checkConsistent() const
 {
     const std::size_t n = position.size();
-    if (velocity.size() != n || pressure.size() != n || density.size() != n ||
-        type.size() != n || id.size() != n || wallId.size() != n || freeSurface.size() != n)
+    if (velocity.size() != n || pressure.size() != n || density.size() != n || type.size() != n ||
+        id.size() != n || wallId.size() != n || freeSurface.size() != n)
     {
         throw FatalError("particle fields have inconsistent lengths (" + std::to_string(n) +
                          " positions)");

@@ -17,6 +17,9 @@ enum class ParticleType : std::uint8_t
     dummy = 2
 };
 
-inline bool isFluid(std::uint8_t t) { return t == static_cast<std::uint8_t>(ParticleType::fluid); }
+inline bool isFluid(std::uint8_t t)
+{
+    return t == static_cast<std::uint8_t>(ParticleType::fluid);
+}
 
 } // namespace isph

@@ -17,7 +17,8 @@ namespace isph::fuzz
 inline const std::filesystem::path& temporaryFolder()
 {
     namespace fs = std::filesystem;
-    static const fs::path folder = [] {
+    static const fs::path folder = []
+    {
         const char* tmp = std::getenv("TMPDIR");
         const fs::path root(tmp != nullptr && *tmp != '\0' ? tmp : "/tmp");
         const std::string prefix = "isph-fuzz-";

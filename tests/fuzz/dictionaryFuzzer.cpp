@@ -5,8 +5,8 @@
 #include "FuzzTemporaryFolder.hpp"
 
 #include <cstddef>
-#include <cstdio>
 #include <cstdint>
+#include <cstdio>
 #include <cstdlib>
 #include <string>
 
@@ -19,7 +19,8 @@ static bool verbose()
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size)
 {
-    static const std::filesystem::path base = [] {
+    static const std::filesystem::path base = []
+    {
         const std::filesystem::path folder = isph::fuzz::temporaryFolder() / "case";
         std::filesystem::create_directories(folder);
         return folder;

@@ -1,11 +1,11 @@
 // freeSurfacePressure hydrostaticOffset (dynamics/FreeSurfacePressure.hpp):
 // the top row of still water, half a spacing below the surface, gets
 // rho0 g dx/2; the zero type (the default) computes nothing.
+#include "dynamics/FreeSurfacePressure.hpp"
 #include "TestModel.hpp"
 #include "dictionary/Dictionary.hpp"
 #include "dynamics/DensitySummation.hpp"
 #include "dynamics/FreeSurfaceDetector.hpp"
-#include "dynamics/FreeSurfacePressure.hpp"
 #include "neighbourhood/NeighbourList.hpp"
 #include "particles/ParticleSet.hpp"
 
@@ -57,7 +57,7 @@ TEST(FreeSurfacePressure, TopRowOfStillWaterGetsItsDepthsHydrostaticPressure)
             EXPECT_EQ(value[a], 0); // not on the surface
     }
     EXPECT_GT(top, 10);
-    const Dictionary none = Dictionary::readString("FoamFile { object sphSchemes; }",
-                                                   "system/sphSchemes");
+    const Dictionary none =
+        Dictionary::readString("FoamFile { object sphSchemes; }", "system/sphSchemes");
     EXPECT_FALSE(FreeSurfacePressure::New(none));
 }

@@ -184,11 +184,12 @@ TEST(FuzzRegression, DictionaryNestingPastTheLimitIsAFatalErrorNotAStackOverflow
 {
     // Each level was a recursion: 100000 of them overflowed the stack.
     EXPECT_TRUE(hasSubstr(parseMessage("a " + repeat("(", 100000) + ";"),
-                "fuzz:1: '(' nested more than 128 deep"));
-    EXPECT_TRUE(hasSubstr(parseMessage(repeat("a { ", 100000)),
-                "fuzz:1: '{' nested more than 128 deep"));
-    EXPECT_TRUE(hasSubstr(parseMessage("a " + repeat("1{", 100000) + "0" + repeat("}", 100000) + ";"),
-                "fuzz:1: '{' nested more than 128 deep"));
+                          "fuzz:1: '(' nested more than 128 deep"));
+    EXPECT_TRUE(
+        hasSubstr(parseMessage(repeat("a { ", 100000)), "fuzz:1: '{' nested more than 128 deep"));
+    EXPECT_TRUE(
+        hasSubstr(parseMessage("a " + repeat("1{", 100000) + "0" + repeat("}", 100000) + ";"),
+                  "fuzz:1: '{' nested more than 128 deep"));
     // 128 levels in all still parse.
     const isph::Dictionary ok = isph::Dictionary::readString(
         repeat("a { ", 64) + "b " + repeat("(", 64) + repeat(")", 64) + ";" + repeat("} ", 64),
@@ -200,8 +201,8 @@ TEST(FuzzRegression, DictionaryCopiesPastTheLimitAreAFatalErrorNotAnAllocation)
 {
     // 999999999{0} asked for 80 GB at once.
     EXPECT_TRUE(hasSubstr(parseMessage("a 999999999{0};"),
-                "fuzz:1: the uniform list 999999999{...} would take the "
-                                     "values copied by N{...} and $name past 16 MiB"));
+                          "fuzz:1: the uniform list 999999999{...} would take the "
+                          "values copied by N{...} and $name past 16 MiB"));
     // Each $b doubles the one before: 2^40 values after 40 lines.
     std::string doubling = "b0 (1 1);\n";
     for (int i = 1; i <= 40; ++i)
@@ -227,7 +228,7 @@ TEST(FuzzRegression, RemoveOfAnEmptyValueIsAFatalError)
 {
     // `a;` has no value, so `#remove $a` had nothing to read (a null reference).
     EXPECT_TRUE(hasSubstr(parseMessage("a;\n#remove $a\n"),
-                "fuzz:2: #remove: expected a keyword or a list of keywords"));
+                          "fuzz:2: #remove: expected a keyword or a list of keywords"));
 }
 
 TEST(FuzzRegression, IntegerLookUpsOutsideTheTypeAreAFatalError)
@@ -237,32 +238,37 @@ TEST(FuzzRegression, IntegerLookUpsOutsideTheTypeAreAFatalError)
     const isph::Dictionary d = isph::Dictionary::readString(
         "big 9223372036854775808;\nlowest -9223372036854775808;\nint 2147483648;\n", "fuzz");
     EXPECT_TRUE(hasSubstr(fatalMessage([&d] { (void)d.get<long>("big"); }),
-                "keyword 'big': expected an integer"));
+                          "keyword 'big': expected an integer"));
     EXPECT_EQ(d.get<long>("lowest"), std::numeric_limits<long>::min());
     EXPECT_TRUE(hasSubstr(fatalMessage([&d] { (void)d.get<int>("int"); }),
-                "keyword 'int': expected an integer"));
+                          "keyword 'int': expected an integer"));
 }
 
 TEST(FuzzRegression, ParticleFileSizesPastWhatTheFileHoldsAreAFatalError)
 {
     const isph::test::TestDirectory dir;
-    const std::string ascii = readBytes(sourceDir / "tests/fuzz/corpus/vtp/damBreakTiny-dx0.1-ascii.vtp");
+    const std::string ascii =
+        readBytes(sourceDir / "tests/fuzz/corpus/vtp/damBreakTiny-dx0.1-ascii.vtp");
     const std::string binary =
         readBytes(sourceDir / "tests/fuzz/corpus/vtp/damBreakTiny-dx0.1-binary.vtp");
     ASSERT_NE(ascii.find("NumberOfPoints=\"44\""), std::string::npos);
-    auto read = [&dir](const std::string& bytes) {
+    auto read = [&dir](const std::string& bytes)
+    {
         const fs::path file = dir.write("particles.vtp", bytes);
         return fatalMessage([&file] { (void)isph::readParticleFile(file); });
     };
-    auto replaced = [](std::string s, const std::string& from, const std::string& to) {
+    auto replaced = [](std::string s, const std::string& from, const std::string& to)
+    {
         s.replace(s.find(from), from.size(), to);
         return s;
     };
     // 10^11 points from a 7 kB file: VTK allocated them before reading.
-    EXPECT_TRUE(hasSubstr(read(replaced(ascii, "NumberOfPoints=\"44\"", "NumberOfPoints=\"100000000000\"")),
-                "more than a file of"));
-    EXPECT_TRUE(hasSubstr(read(replaced(ascii, "NumberOfComponents=\"3\"", "NumberOfComponents=\"2000000000\"")),
-                "tuples of 2000000000 components"));
+    EXPECT_TRUE(
+        hasSubstr(read(replaced(ascii, "NumberOfPoints=\"44\"", "NumberOfPoints=\"100000000000\"")),
+                  "more than a file of"));
+    EXPECT_TRUE(hasSubstr(
+        read(replaced(ascii, "NumberOfComponents=\"3\"", "NumberOfComponents=\"2000000000\"")),
+        "tuples of 2000000000 components"));
     // The regression inputs: a compression header whose last block VTK
     // allocated as 8e18 bytes (std::bad_alloc, an abort under ASan), one
     // with 10^12 blocks (the same), one with no block but a last one (VTK
@@ -270,24 +276,31 @@ TEST(FuzzRegression, ParticleFileSizesPastWhatTheFileHoldsAreAFatalError)
     // that is not a DataArray or of a type VTK does not know (VTK
     // dereferenced the null array it made of it).
     const fs::path regressions = sourceDir / "tests/fuzz/regressions/particleFileFuzzer";
-    EXPECT_TRUE(hasSubstr(read(readBytes(regressions / "crash-528cbfdb7270f971f677c8e752c20680c9d07f94")),
-                          "its array 'p' has a compression header of 1 blocks of 32768 bytes, "
-                          "the last of 8380646806639738372 (the file is damaged)"));
-    EXPECT_TRUE(hasSubstr(read(readBytes(regressions / "crash-14783861d29713361b3dfa5d6a6ae94e7e29659e")),
-                          "it declares array 'TimeValue' in 1090921692673 compressed blocks"));
-    EXPECT_TRUE(hasSubstr(read(readBytes(regressions / "crash-522b1953bc27fc421d24053378ab0a59c1b33b00")),
-                          "has a compression header of 0 blocks of 32768 bytes, the last of 44"));
-    EXPECT_TRUE(hasSubstr(read(readBytes(regressions / "crash-99040b731fb986e1d8d8f1715cdae929cf2364c4")),
-                          "its FieldData holds an element <DataArryay>, not a <DataArray>"));
-    EXPECT_TRUE(hasSubstr(read(readBytes(regressions / "crash-b83c72df51af73325fdd0ab5918ee1ce61cf1cd1")),
-                          "its array 'TimeValue' has the type 'Int3264'"));
+    EXPECT_TRUE(
+        hasSubstr(read(readBytes(regressions / "crash-528cbfdb7270f971f677c8e752c20680c9d07f94")),
+                  "its array 'p' has a compression header of 1 blocks of 32768 bytes, "
+                  "the last of 8380646806639738372 (the file is damaged)"));
+    EXPECT_TRUE(
+        hasSubstr(read(readBytes(regressions / "crash-14783861d29713361b3dfa5d6a6ae94e7e29659e")),
+                  "it declares array 'TimeValue' in 1090921692673 compressed blocks"));
+    EXPECT_TRUE(
+        hasSubstr(read(readBytes(regressions / "crash-522b1953bc27fc421d24053378ab0a59c1b33b00")),
+                  "has a compression header of 0 blocks of 32768 bytes, the last of 44"));
+    EXPECT_TRUE(
+        hasSubstr(read(readBytes(regressions / "crash-99040b731fb986e1d8d8f1715cdae929cf2364c4")),
+                  "its FieldData holds an element <DataArryay>, not a <DataArray>"));
+    EXPECT_TRUE(
+        hasSubstr(read(readBytes(regressions / "crash-b83c72df51af73325fdd0ab5918ee1ce61cf1cd1")),
+                  "its array 'TimeValue' has the type 'Int3264'"));
     // format="app" with an offset: VTK reads appended data whenever there is
     // an offset, so the check does too (the header asked for 2^64 bytes).
-    EXPECT_TRUE(hasSubstr(read(readBytes(regressions / "crash-716f90a0dba67de0ea5be2c413db5879ca87f164")),
-                          "its array 'wallId' has a compression header of 1 blocks"));
+    EXPECT_TRUE(
+        hasSubstr(read(readBytes(regressions / "crash-716f90a0dba67de0ea5be2c413db5879ca87f164")),
+                  "its array 'wallId' has a compression header of 1 blocks"));
     // Points without NumberOfComponents="3": VTK failed and leaked.
-    EXPECT_TRUE(hasSubstr(read(readBytes(regressions / "leak-165351cec3d9cf46d2a5e97548431a994dc3c5bc")),
-                          "its Points array has 1 components, not 3"));
+    EXPECT_TRUE(
+        hasSubstr(read(readBytes(regressions / "leak-165351cec3d9cf46d2a5e97548431a994dc3c5bc")),
+                  "its Points array has 1 components, not 3"));
     // The number of blocks in the first array's header (appended raw data,
     // UInt64 header: the first 8 bytes after '_').
     std::string blocks = binary;

@@ -4,8 +4,8 @@
 // behind the time-left estimate.
 #include "case/CaseLock.hpp"
 #include "case/CaseOutput.hpp"
-#include "case/MemoryGuard.hpp"
 #include "case/CommandLine.hpp"
+#include "case/MemoryGuard.hpp"
 #include "case/RunControl.hpp"
 #include "case/StepPace.hpp"
 #include "case/TimeDirectories.hpp"
@@ -370,7 +370,8 @@ TEST(MemoryGuard, RefusesACaseLargerThanTheAvailableMemory)
     catch (const isph::FatalError& e)
     {
         const std::string m = e.what();
-        EXPECT_NE(m.find("0/particles.vtp: 10000000 particles need about 10.5 GB"), std::string::npos)
+        EXPECT_NE(m.find("0/particles.vtp: 10000000 particles need about 10.5 GB"),
+                  std::string::npos)
             << m;
         EXPECT_NE(m.find("more than the 2 GB this machine has available"), std::string::npos) << m;
     }

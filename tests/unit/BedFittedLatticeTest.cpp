@@ -1,5 +1,6 @@
 // particleSetup's bedFittedLattice: the fluid lattice over a sloping wall
 // (src/setup/ParticleGenerator.hpp, latticeShift).
+#include "TwoDimensionalScene.hpp"
 #include "dictionary/Dictionary.hpp"
 #include "setup/ParticleGenerator.hpp"
 #include "setup/ParticleSetupSpecReader.hpp"
@@ -107,6 +108,7 @@ double smallest(const std::vector<double>& v)
 
 TEST(BedFittedLattice, FluidMeetsTheSlopeAsItMeetsAFlatBed)
 {
+    ISPH_TWO_DIMENSIONAL_SCENE("the particle setup's geometry is two-dimensional");
     const ParticleSet p = generateParticles(specFromText(beach(true)));
     const SlopeContact c = slopeContact(p);
     // One wall particle per dx of slope, each facing a fluid particle about
@@ -135,6 +137,7 @@ TEST(BedFittedLattice, FluidMeetsTheSlopeAsItMeetsAFlatBed)
 
 TEST(BedFittedLattice, TheUnfittedLatticeLeavesAGapAlongTheSlope)
 {
+    ISPH_TWO_DIMENSIONAL_SCENE("the particle setup's geometry is two-dimensional");
     // The same beach without the option: the defect the option removes, so
     // that the bands above are known to tell the two apart.
     const ParticleSet p = generateParticles(specFromText(beach(false)));
@@ -145,6 +148,7 @@ TEST(BedFittedLattice, TheUnfittedLatticeLeavesAGapAlongTheSlope)
 
 TEST(BedFittedLattice, AFlatBedOnTheLatticeLinesIsLeftAsItIs)
 {
+    ISPH_TWO_DIMENSIONAL_SCENE("the particle setup's geometry is two-dimensional");
     // A tank whose walls lie on the lattice's lines: the same particles with
     // and without the option.
     const std::string tank = R"(

@@ -7,6 +7,7 @@
 // compresses only next to it.
 #include "TestModel.hpp"
 
+#include "TwoDimensionalScene.hpp"
 #include "dynamics/DensityRate.hpp"
 #include "neighbourhood/NeighbourList.hpp"
 #include "particles/ParticleSet.hpp"
@@ -28,6 +29,7 @@ Vector at(int i, int j, scalar dx)
 
 TEST(DensityRate, UniformCompressionGivesTwiceItsRate)
 {
+    ISPH_TWO_DIMENSIONAL_SCENE("a plane lattice of particles");
     const SphModel model = test::latticeModel();
     const scalar dx = model.spacing, alpha = 3;
     ParticleSet p;

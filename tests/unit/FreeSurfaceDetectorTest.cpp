@@ -14,6 +14,7 @@
 //    of 0.97.
 #include "TestModel.hpp"
 
+#include "TwoDimensionalScene.hpp"
 #include "dynamics/DensitySummation.hpp"
 #include "dynamics/FreeSurfaceDetector.hpp"
 #include "neighbourhood/NeighbourList.hpp"
@@ -110,6 +111,7 @@ TEST(FreeSurfaceDetector, BothFlagTheOuterRowOfABlockAndNothingDeeper)
 
 TEST(FreeSurfaceDetector, PositionDivergenceOfAFullAndATruncatedSupport)
 {
+    ISPH_TWO_DIMENSIONAL_SCENE("a plane lattice of particles");
     Block block;
     const auto detector = block.divergenceDetector();
     const auto div = [&](int i, int j)
@@ -121,6 +123,7 @@ TEST(FreeSurfaceDetector, PositionDivergenceOfAFullAndATruncatedSupport)
 
 TEST(FreeSurfaceDetector, AGapInsideTheWaterIsNotAFreeSurface)
 {
+    ISPH_TWO_DIMENSIONAL_SCENE("a plane lattice of particles");
     Block block(15, 15, -0.1);
     ParticleSet& p = block.particles;
     const std::size_t neighbour = block.at(16, 15);
@@ -137,6 +140,7 @@ TEST(FreeSurfaceDetector, AGapInsideTheWaterIsNotAFreeSurface)
 
 TEST(FreeSurfaceDetector, AMissingParticleLeavesPressureReliefBelowTheGapFloor)
 {
+    ISPH_TWO_DIMENSIONAL_SCENE("a plane lattice of particles");
     Block block(15, 15);
     ParticleSet& p = block.particles;
     const std::size_t neighbour = block.at(16, 15);

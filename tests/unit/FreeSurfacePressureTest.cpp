@@ -3,6 +3,7 @@
 // rho0 g dx/2; the zero type (the default) computes nothing.
 #include "dynamics/FreeSurfacePressure.hpp"
 #include "TestModel.hpp"
+#include "TwoDimensionalScene.hpp"
 #include "dictionary/Dictionary.hpp"
 #include "dynamics/DensitySummation.hpp"
 #include "dynamics/FreeSurfaceDetector.hpp"
@@ -15,6 +16,7 @@ using namespace isph;
 
 TEST(FreeSurfacePressure, TopRowOfStillWaterGetsItsDepthsHydrostaticPressure)
 {
+    ISPH_TWO_DIMENSIONAL_SCENE("a plane lattice of particles");
     const scalar dx = 0.02;
     SphModel m = isph::test::latticeModel(dx);
     m.g = Vector::Zero();

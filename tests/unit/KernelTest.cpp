@@ -7,28 +7,43 @@
 // so the tests hold each case to a bound just above its measured error: a
 // change to a kernel's formula or normalisation breaks them.  (The solver's
 // particle mass removes the summation error: see LatticeMassMakes...)
+#include "TwoDimensionalScene.hpp"
 #include "dynamics/SphModel.hpp"
 #include "kernels/SmoothingKernel.hpp"
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 
 using namespace isph;
 
 namespace
 {
+// Every point of the lattice of spacing dx within reach of the origin (in
+// dim dimensions), and the volume a point stands for.
 template <class F> void forLattice(scalar dx, scalar reach, F&& f)
 {
     const int k = static_cast<int>(std::ceil(reach / dx)) + 1;
-    for (int i = -k; i <= k; ++i)
-        for (int j = -k; j <= k; ++j)
-        {
-            Vector r = Vector::Zero();
-            r[0] = i * dx;
-            r[1] = j * dx;
-            f(r);
-        }
+    std::array<int, dim> index;
+    index.fill(-k);
+    for (;;)
+    {
+        Vector r = Vector::Zero();
+        for (int d = 0; d < dim; ++d)
+            r[d] = index[d] * dx;
+        f(r);
+        int d = 0;
+        while (d < dim && ++index[d] > k)
+            index[d++] = -k;
+        if (d == dim)
+            return;
+    }
+}
+
+scalar cellVolume(scalar dx)
+{
+    return std::pow(dx, dim);
 }
 
 // (kernel, h/dx, bound on the lattice sum error, bound on the gradient identity error)
@@ -40,11 +55,12 @@ class KernelParam
 
 TEST_P(KernelParam, LatticeSumOfVolumeTimesWIsOne)
 {
+    ISPH_TWO_DIMENSIONAL_SCENE("the bounds are the 2D lattice's errors");
     const auto [type, ratio, sumBound, gradBound] = GetParam();
     const scalar dx = 0.02;
     const SmoothingKernel W(type, ratio * dx);
     scalar sum = 0;
-    forLattice(dx, W.radius(), [&](const Vector& r) { sum += dx * dx * W.W(r.norm()); });
+    forLattice(dx, W.radius(), [&](const Vector& r) { sum += cellVolume(dx) * W.W(r.norm()); });
     EXPECT_NEAR(sum, 1.0, sumBound);
     (void)gradBound;
 }
@@ -53,9 +69,11 @@ TEST_P(KernelParam, ContinuousIntegralIsOne)
 {
     const auto [type, ratio, sumBound, gradBound] = GetParam();
     const SmoothingKernel W(type, 1.0);
-    const scalar dx = 0.01; // fine quadrature of the integral of W over the plane
+    // A fine quadrature of the integral of W over the plane (the space in 3D,
+    // coarser there to stay fast): the normalisation of the build's dimension.
+    const scalar dx = dim == 2 ? 0.01 : 0.02;
     scalar sum = 0;
-    forLattice(dx, W.radius(), [&](const Vector& r) { sum += dx * dx * W.W(r.norm()); });
+    forLattice(dx, W.radius(), [&](const Vector& r) { sum += cellVolume(dx) * W.W(r.norm()); });
     EXPECT_NEAR(sum, 1.0, 1e-5);
     (void)ratio, (void)sumBound, (void)gradBound;
 }
@@ -80,6 +98,7 @@ TEST_P(KernelParam, GradientReproducesTheIdentity)
 {
     // -sum_b V_b (r_a - r_b) (x) grad W_ab = I on a full lattice: the gradient
     // of a linear field is exact to the lattice-sum error.
+    ISPH_TWO_DIMENSIONAL_SCENE("the bounds are the 2D lattice's errors");
     const auto [type, ratio, sumBound, gradBound] = GetParam();
     const scalar dx = 0.02;
     const SmoothingKernel W(type, ratio * dx);
@@ -91,7 +110,7 @@ TEST_P(KernelParam, GradientReproducesTheIdentity)
                {
                    const Vector rab = -rb;
                    const Vector g = W.gradW(rab, rab.norm());
-                   M -= dx * dx * rab * g.transpose();
+                   M -= cellVolume(dx) * rab * g.transpose();
                    sumGrad += g;
                });
     EXPECT_NEAR((M - Eigen::Matrix<scalar, dim, dim>::Identity()).norm(), 0.0, gradBound);
@@ -115,7 +134,9 @@ TEST(Kernel, LatticeMassMakesInteriorDensityExact)
     scalar rho = 0;
     forLattice(dx, W.radius(), [&](const Vector& r) { rho += m * W.W(r.norm()); });
     EXPECT_NEAR(rho, 1000.0, 1e-9);
-    EXPECT_NEAR(m, 1000 * dx * dx, 1000 * dx * dx * 1e-3);
+    // The mass differs from rho0 dx^dim by the lattice-sum error (3D: 2.7e-3).
+    const scalar volume = cellVolume(dx);
+    EXPECT_NEAR(m, 1000 * volume, 1000 * volume * (dim == 2 ? 1e-3 : 3e-3));
 }
 
 TEST(Kernel, UnknownNameIsAnError)

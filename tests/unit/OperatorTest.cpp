@@ -9,6 +9,7 @@
 //  - the summation density is rho0 and no interior particle is flagged as
 //    free surface, while the lattice's edge rows are.
 #include "TestModel.hpp"
+#include "TwoDimensionalScene.hpp"
 #include "dynamics/DensitySummation.hpp"
 #include "dynamics/FreeSurfaceDetector.hpp"
 #include "dynamics/PressureGradient.hpp"
@@ -70,6 +71,7 @@ struct Lattice
 
 TEST(Operators, DensityIsExactInsideAndLowAtTheSurface)
 {
+    ISPH_TWO_DIMENSIONAL_SCENE("a plane lattice of particles");
     Lattice lat;
     DensityThresholdDetector detector(0.99, lat.model.rho0);
     detector.detect(lat.particles, lat.neighbours);
@@ -92,6 +94,7 @@ TEST(Operators, DensityIsExactInsideAndLowAtTheSurface)
 
 TEST(Operators, PoissonMatrixIsTheLaplacianOfAQuadratic)
 {
+    ISPH_TWO_DIMENSIONAL_SCENE("a plane lattice of particles");
     Lattice lat;
     DensityThresholdDetector(0.99, lat.model.rho0).detect(lat.particles, lat.neighbours);
     auto& p = lat.particles;
@@ -127,6 +130,7 @@ TEST(Operators, PoissonMatrixIsTheLaplacianOfAQuadratic)
 
 TEST(Operators, SymmetricGradientOfALinearField)
 {
+    ISPH_TWO_DIMENSIONAL_SCENE("a plane lattice of particles");
     Lattice lat;
     auto& p = lat.particles;
     Vector slope = Vector::Zero();

@@ -12,6 +12,7 @@
 #include <gtest/gtest.h>
 
 #include "TestDirectory.hpp"
+#include "TwoDimensionalScene.hpp"
 
 #include <chrono>
 #include <cmath>
@@ -110,6 +111,7 @@ std::size_t fluidCount(const ParticleSet& p)
 
 TEST(ParticleSetupGuard, TinySpacingStopsBeforeAllocating)
 {
+    ISPH_TWO_DIMENSIONAL_SCENE("the particle setup's geometry is two-dimensional");
     // Today's code allocated without limit here; the estimate needs nothing
     // proportional to the count, so this returns at once.
     const std::string message = errorOf(damBreak("1e-9"));
@@ -120,6 +122,7 @@ TEST(ParticleSetupGuard, TinySpacingStopsBeforeAllocating)
 
 TEST(ParticleSetupGuard, TinySpacingStopsBeforeTheSolitaryWaveChecks)
 {
+    ISPH_TWO_DIMENSIONAL_SCENE("the particle setup's geometry is two-dimensional");
     // checkSolitaryWave searches for the beach toe a quarter spacing at a
     // time: at 1e-9 m that is 1e10 steps, so the guard must come first.
     ParticleSetupSpec spec = tutorialSpec("solitaryWaveRunup");
@@ -137,6 +140,7 @@ TEST(ParticleSetupGuard, TinySpacingStopsBeforeTheSolitaryWaveChecks)
 
 TEST(ParticleSetupGuard, MaxParticlesKeywordSetsTheLimit)
 {
+    ISPH_TWO_DIMENSIONAL_SCENE("the particle setup's geometry is two-dimensional");
     // The dam break makes 7316 particles; the estimate is 5000 + 4 x 575.
     const std::string tight = damBreak("0.02", "", "maxParticles 7000;\n");
     const std::string message = errorOf(tight);
@@ -171,6 +175,7 @@ TEST(ParticleSetupGuard, MaxParticlesMustBeAWholeNumber)
 
 TEST(ParticleSetupGuard, EstimateIsCloseToTheTutorialCounts)
 {
+    ISPH_TWO_DIMENSIONAL_SCENE("the particle setup's geometry is two-dimensional");
     for (const std::string name : {"damBreak", "hydrostaticTank", "solitaryWaveRunup"})
     {
         const ParticleSetupSpec spec = tutorialSpec(name);
@@ -183,6 +188,7 @@ TEST(ParticleSetupGuard, EstimateIsCloseToTheTutorialCounts)
 
 TEST(ParticleSetupGuard, LongThinSlantedRegionIsLimitedByItsBoundingBox)
 {
+    ISPH_TWO_DIMENSIONAL_SCENE("the particle setup's geometry is two-dimensional");
     // Area 0.1 m^2 (250 particles) but (500 + 3) x (501 + 3) lattice points
     // to visit (a spacing of margin each way).
     const std::string message =
@@ -194,6 +200,7 @@ TEST(ParticleSetupGuard, LongThinSlantedRegionIsLimitedByItsBoundingBox)
 
 TEST(ParticleSetupGuard, DomainFarFromTheOriginIsAnError)
 {
+    ISPH_TWO_DIMENSIONAL_SCENE("the particle setup's geometry is two-dimensional");
     // 1e10 m from the origin at dx = 1e-6 m the lattice points (i + 1/2) dx
     // are no longer distinct doubles.
     const std::string message =
@@ -208,6 +215,7 @@ TEST(ParticleSetupGuard, DomainFarFromTheOriginIsAnError)
 
 TEST(ParticleSetupGuard, FluidBehindAWallIsAnError)
 {
+    ISPH_TWO_DIMENSIONAL_SCENE("the particle setup's geometry is two-dimensional");
     // The box of issue #17: 8 x 20 lattice points behind the left wall,
     // which today's code made into 160 fluid particles.
     const std::string behindLeft =
@@ -231,6 +239,7 @@ TEST(ParticleSetupGuard, FluidBehindAWallIsAnError)
 
 TEST(ParticleSetupGuard, RegionsDrawnUpToOrAHairPastTheWallPass)
 {
+    ISPH_TWO_DIMENSIONAL_SCENE("the particle setup's geometry is two-dimensional");
     // The left wall moved to x = 0.013: the column's first lattice column,
     // x = 0.01, is 0.15 dx behind its line, which is not an error (it is
     // within 0.99 dx of the wall layer and dropped as before) ...
@@ -260,6 +269,7 @@ TEST(ParticleSetupGuard, RegionsDrawnUpToOrAHairPastTheWallPass)
 
 TEST(ParticleSetupGuard, ClipToWallsDropsThePointsBehindAWall)
 {
+    ISPH_TWO_DIMENSIONAL_SCENE("the particle setup's geometry is two-dimensional");
     // The column drawn 0.2 m into the left wall, clipped: the points behind
     // the wall line go (10 columns of 100) and the rest is the dam break's.
     std::ostringstream warnings;
@@ -278,6 +288,7 @@ TEST(ParticleSetupGuard, ClipToWallsDropsThePointsBehindAWall)
 
 TEST(ParticleSetupGuard, FluidInsideABlockIsAnErrorUnlessClipped)
 {
+    ISPH_TWO_DIMENSIONAL_SCENE("the particle setup's geometry is two-dimensional");
     const std::string walls = "walls { block { type box; min (0.8 0 0); max (1.2 0.4 0); } }\n";
     const std::string domain = "spacing 0.02;\ndomain { min (-0.5 -0.5 0); max (3 3 0); }\n";
     expectParts(
@@ -300,6 +311,7 @@ TEST(ParticleSetupGuard, FluidInsideABlockIsAnErrorUnlessClipped)
 
 TEST(ParticleSetupGuard, SeveralWallsAreEachNamedWithTheirCount)
 {
+    ISPH_TWO_DIMENSIONAL_SCENE("the particle setup's geometry is two-dimensional");
     const std::string message =
         errorOf("spacing 0.02;\ndomain { min (-0.5 -0.5 0); max (3 3 0); }\n"
                 "fluid { pool { type box; min (0 0 0); max (2 1 0); } }\n"
@@ -377,6 +389,7 @@ void replaceInFile(const fs::path& file, const std::string& from, const std::str
 
 TEST(ParticleSetupGuard, ProgramStopsAtOnceOnATinySpacingAndWarnsWhenClipping)
 {
+    ISPH_TWO_DIMENSIONAL_SCENE("the particle setup's geometry is two-dimensional");
     const fs::path program = fs::path(ISPH_BIN_DIR) / "particleSetup";
     if (!fs::exists(program))
     {

@@ -1,4 +1,5 @@
 // The particle generator (src/setup) and the particleSetup program.
+#include "TwoDimensionalScene.hpp"
 #include "core/FatalError.hpp"
 #include "dictionary/Dictionary.hpp"
 #include "setup/ParticleGenerator.hpp"
@@ -128,6 +129,7 @@ const std::string domainText = "spacing 0.02;\ndomain { min (-0.5 -0.5 0); max (
 
 TEST(ParticleSetup, DamBreakColumnIsTheLattice)
 {
+    ISPH_TWO_DIMENSIONAL_SCENE("the particle setup's geometry is two-dimensional");
     const ParticleSet p = damBreakParticles();
     const double dx = 0.02;
     EXPECT_DOUBLE_EQ(p.spacing, dx);
@@ -158,6 +160,7 @@ TEST(ParticleSetup, DamBreakColumnIsTheLattice)
 
 TEST(ParticleSetup, DamBreakWallsKeepTheirDistanceAndBelongToWallParticles)
 {
+    ISPH_TWO_DIMENSIONAL_SCENE("the particle setup's geometry is two-dimensional");
     const ParticleSet p = damBreakParticles();
     const double dx = p.spacing;
     EXPECT_GE(smallestDistance(p, ParticleType::fluid, ParticleType::wall), 0.99 * dx);
@@ -190,6 +193,7 @@ TEST(ParticleSetup, DamBreakWallsKeepTheirDistanceAndBelongToWallParticles)
 
 TEST(ParticleSetup, DummyLayersCompleteTheKernelSupportAtTheCorner)
 {
+    ISPH_TWO_DIMENSIONAL_SCENE("the particle setup's geometry is two-dimensional");
     EXPECT_EQ(dummyLayersForKernel(1.3), 3);
     EXPECT_EQ(dummyLayersForKernel(1.5), 3);
     EXPECT_EQ(dummyLayersForKernel(1.0), 2);
@@ -213,6 +217,7 @@ TEST(ParticleSetup, DummyLayersCompleteTheKernelSupportAtTheCorner)
 
 TEST(ParticleSetup, DamBreakStartsHydrostatic)
 {
+    ISPH_TWO_DIMENSIONAL_SCENE("the particle setup's geometry is two-dimensional");
     const ParticleSet p = damBreakParticles();
     const double rhoG = 1000 * 9.81;
     const std::size_t bottom = nearestParticle(p, 0.51, 0.01);
@@ -234,6 +239,7 @@ TEST(ParticleSetup, DamBreakStartsHydrostatic)
 
 TEST(ParticleSetup, WedgeOverAGentleSlope)
 {
+    ISPH_TWO_DIMENSIONAL_SCENE("the particle setup's geometry is two-dimensional");
     // A beach of slope 1:20 from a vertical wall at x = 0, water up to
     // y = 0.1 over it: the triangle (0,0) (2,0.1) (0,0.1), area 0.1 m^2.
     const double dx = 0.01;
@@ -292,6 +298,7 @@ TEST(ParticleSetup, WedgeOverAGentleSlope)
 
 TEST(ParticleSetup, SolidBlockIsHollowAndKeepsTheFluidOut)
 {
+    ISPH_TWO_DIMENSIONAL_SCENE("the particle setup's geometry is two-dimensional");
     // The pool is drawn over the block, so it asks for the points inside the
     // block to be dropped (without clipToWalls they are an error).
     const ParticleSet p = generateParticles(specFromText(domainText + R"(
@@ -358,6 +365,7 @@ void expectSolidBandFilled(const ParticleSet& p, const PointChain& wall, bool so
 
 TEST(ParticleSetup, SharpCornersHaveNoGapsAndNoOverlaps)
 {
+    ISPH_TWO_DIMENSIONAL_SCENE("the particle setup's geometry is two-dimensional");
     const PointChain vee = {{0, 1}, {0.5, 0}, {1, 1}};
     const std::string walls = "walls { vee { type polyline; points ((0 1) (0.5 0) (1 1)); ";
     // Water in the V: the solid's corner is convex (127 degrees): an arc.
@@ -374,6 +382,7 @@ TEST(ParticleSetup, SharpCornersHaveNoGapsAndNoOverlaps)
 
 TEST(ParticleSetup, BadGeometryNamesTheFileAndTheRegion)
 {
+    ISPH_TWO_DIMENSIONAL_SCENE("the particle setup's geometry is two-dimensional");
     const auto expectError = [](const std::string& text, const std::vector<std::string>& parts)
     {
         const std::string message = errorOf(text);
@@ -470,6 +479,7 @@ std::string readText(const fs::path& file)
 
 TEST(ParticleSetup, ProgramWritesTheDamBreakParticles)
 {
+    ISPH_TWO_DIMENSIONAL_SCENE("the particle setup's geometry is two-dimensional");
     const fs::path program = fs::path(ISPH_BIN_DIR) / "particleSetup";
     if (!fs::exists(program))
     {

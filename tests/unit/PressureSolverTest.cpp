@@ -13,6 +13,7 @@
 #include "pressure/PressurePoissonEquation.hpp"
 
 #include "TestModel.hpp"
+#include "TwoDimensionalScene.hpp"
 
 #include <gtest/gtest.h>
 
@@ -149,6 +150,7 @@ TEST(PressureSolvers, AllAgreeWithCholmodOnThePoissonMatrix)
 
 TEST(PressureSolvers, AllAgreeWithCholmodOnAnSphMatrix)
 {
+    ISPH_TWO_DIMENSIONAL_SCENE("a plane lattice of particles");
     const SphSystem s = sphSystem(40);
     ASSERT_GT(s.A.rows(), 1000);
     ASSERT_GT(s.A.nonZeros(), 15 * s.A.rows()); // ~ 21 entries a row in 2D
@@ -262,6 +264,7 @@ TEST(PressureSolvers, MultigridIterationsHardlyGrowWithTheGrid)
 // the SPH matrix, with one thread and with two (the block smoother).
 TEST(PressureSolvers, MultigridCycleIsSymmetricPositiveDefinite)
 {
+    ISPH_TWO_DIMENSIONAL_SCENE("a plane lattice of particles");
     const SphSystem s = sphSystem(40);
     const auto n = static_cast<std::size_t>(s.A.rows());
     std::vector<int> diagonal(n);
@@ -314,6 +317,7 @@ TEST(PressureSolvers, RelTolStopsEarlier)
 
 TEST(PressureSolvers, OneIterationIsNotConvergence)
 {
+    ISPH_TWO_DIMENSIONAL_SCENE("a plane lattice of particles");
     const SphSystem s = sphSystem(30);
     for (const auto& [solver, preconditioner] : allSolvers)
     {

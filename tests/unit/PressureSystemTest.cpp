@@ -9,6 +9,7 @@
 #include "pressure/PressurePoissonEquation.hpp"
 
 #include "TestModel.hpp"
+#include "TwoDimensionalScene.hpp"
 
 #include <gtest/gtest.h>
 
@@ -37,6 +38,7 @@ Vector at(double x, double y)
 // condition and the matrix is singular.  Such a floating group gets P = 0.
 TEST(PressurePoissonEquation, FloatingCompressedDropletIsPinnedToZero)
 {
+    ISPH_TWO_DIMENSIONAL_SCENE("a plane lattice of particles");
     const SphModel m = model();
     ParticleSet p;
     p.spacing = m.spacing;

@@ -2,6 +2,7 @@
 // surface profile, its volume, the velocity field, the hydrostatic pressure
 // and the geometry checks.
 #include "setup/SolitaryWave.hpp"
+#include "TwoDimensionalScene.hpp"
 #include "core/FatalError.hpp"
 #include "dictionary/Dictionary.hpp"
 #include "setup/ParticleGenerator.hpp"
@@ -136,6 +137,7 @@ TEST(SolitaryWave, VolumeIsTwoHOverK)
 
 TEST(SolitaryWave, ParticlesAboveStillWaterHoldTheWaveVolume)
 {
+    ISPH_TWO_DIMENSIONAL_SCENE("the particle setup's geometry is two-dimensional");
     const ParticleSetupSpec spec = specFromText(flatTank(0.0));
     const ParticleSet p = generateParticles(spec);
     const SolitaryWave w(*spec.solitaryWave, 9.81);
@@ -172,6 +174,7 @@ TEST(SolitaryWave, ParticlesAboveStillWaterHoldTheWaveVolume)
 
 TEST(SolitaryWave, VelocityIsDepthUniformUAndContinuityW)
 {
+    ISPH_TWO_DIMENSIONAL_SCENE("the particle setup's geometry is two-dimensional");
     const ParticleSetupSpec spec = specFromText(flatTank(0.3));
     const ParticleSet p = generateParticles(spec);
     const SolitaryWave w(*spec.solitaryWave, 9.81);
@@ -205,6 +208,7 @@ TEST(SolitaryWave, VelocityIsDepthUniformUAndContinuityW)
 
 TEST(SolitaryWave, PressureIsHydrostaticUnderTheSurface)
 {
+    ISPH_TWO_DIMENSIONAL_SCENE("the particle setup's geometry is two-dimensional");
     const ParticleSetupSpec spec = specFromText(flatTank(0.0));
     const ParticleSet p = generateParticles(spec);
     const SolitaryWave w(*spec.solitaryWave, 9.81);
@@ -229,6 +233,7 @@ TEST(SolitaryWave, PressureIsHydrostaticUnderTheSurface)
 
 TEST(SolitaryWave, BeachToeByRootFinding)
 {
+    ISPH_TWO_DIMENSIONAL_SCENE("the particle setup's geometry is two-dimensional");
     const ParticleSetupSpec spec = specFromText(beach(-3.2));
     EXPECT_NEAR(beachToe(spec), -2.0, 1e-5);
     EXPECT_NEAR(stillWaterDepth(spec, -3), 0.2, 1e-12);
@@ -242,6 +247,7 @@ TEST(SolitaryWave, BeachToeByRootFinding)
 
 TEST(SolitaryWave, WaveOnTheBeachIsAFatalErrorNamingTheKeyword)
 {
+    ISPH_TWO_DIMENSIONAL_SCENE("the particle setup's geometry is two-dimensional");
     // L/2 = arccosh(sqrt 20)/k = 1.1285 m for d = 0.2, H = 0.04: a crest at
     // -2.5 m is only 0.5 m from the toe, eta(toe) = 0.62 H.
     const std::string message = fatalMessage(beach(-2.5));
@@ -258,6 +264,7 @@ TEST(SolitaryWave, WaveOnTheBeachIsAFatalErrorNamingTheKeyword)
 
 TEST(SolitaryWave, TailBeyondTheSeawardWallIsAFatalError)
 {
+    ISPH_TWO_DIMENSIONAL_SCENE("the particle setup's geometry is two-dimensional");
     // The 1% half-width arccosh(10)/k = 1.546 m: a crest 1 m from the wall.
     const std::string message = fatalMessage(flatTank(-1.0));
     EXPECT_NE(message.find("system/particleSetupDict:"), std::string::npos) << message;
@@ -291,6 +298,7 @@ TEST(SolitaryWave, UnknownInitialConditionTypeIsAFatalError)
 
 TEST(SolitaryWave, TutorialStartsHalfAWavelengthSeawardOfTheToe)
 {
+    ISPH_TWO_DIMENSIONAL_SCENE("the particle setup's geometry is two-dimensional");
     const ParticleSetupSpec spec =
         readParticleSetupSpec(Dictionary::readFile(tutorialDir / "system/particleSetupDict"),
                               Dictionary::readFile(tutorialDir / "system/sphSchemes"),

@@ -8,6 +8,7 @@
 #include "particles/ParticleSet.hpp"
 
 #include "TestModel.hpp"
+#include "TwoDimensionalScene.hpp"
 
 #include <gtest/gtest.h>
 
@@ -31,6 +32,7 @@ void addColumn(ParticleSet& p, scalar dx, int i, int rows, ParticleType type, la
 
 TEST(SurfacePressureGradient, HydrostaticGradientOnTheTopRow)
 {
+    ISPH_TWO_DIMENSIONAL_SCENE("a plane lattice of particles");
     const scalar dx = 0.02;
     SphModel model = isph::test::latticeModel(dx);
     ParticleSet p;
@@ -85,6 +87,7 @@ TEST(SurfacePressureGradient, HydrostaticGradientOnTheTopRow)
 // positive (extrapolated) pressure, a wall being wetted, is kept.
 TEST(SurfacePressureGradient, DryWallAboveTheWaterIsNoPressureSample)
 {
+    ISPH_TWO_DIMENSIONAL_SCENE("a plane lattice of particles");
     const scalar dx = 0.02;
     SphModel model = isph::test::latticeModel(dx);
     ParticleSet p;

@@ -3,6 +3,7 @@
 // constant/turbulenceProperties.
 #include "dynamics/Turbulence.hpp"
 #include "TestModel.hpp"
+#include "TwoDimensionalScene.hpp"
 #include "core/FatalError.hpp"
 #include "dictionary/Dictionary.hpp"
 #include "neighbourhood/NeighbourList.hpp"
@@ -41,6 +42,7 @@ std::string errorOf(const std::string& text)
 // stress is uniform there, so its divergence, the acceleration, vanishes.
 TEST(Turbulence, SpsEddyViscosityOfAUniformShear)
 {
+    ISPH_TWO_DIMENSIONAL_SCENE("a plane lattice of particles");
     const scalar dx = 0.02, gamma = 3.0, Cs = 0.12;
     const SphModel m = isph::test::latticeModel(dx);
     ParticleSet p;

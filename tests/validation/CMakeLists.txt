@@ -116,19 +116,18 @@ endfunction()
 #  runup ref:tol: the maximum R/d within 0.1 of the laboratory's 0.46 (the
 #    highest wet point of Synolakis' profiles, x/d = 8.43 at T = 40; the
 #    profiles end there, so the true maximum may be higher).
-#  frontPressureWindow T:lo:hi: Shao & Gotoh, at t sqrt(g/d) = 20 the pressure in
-#    the still water just in front of the breaking front reaches about twice
-#    the hydrostatic value: sum p / sum p_hydrostatic over the bed layer
-#    (within 2 dx of the bed) in the 1 d in front of the front face (the
-#    profile's steepest descent), "about twice" as 2 +- 25%, [1.5, 2.5];
-#    the mean of that ratio over the 15 states (every second step) within
-#    t sqrt(g/d) = 20 -+ 0.1, which the window tests write by continuing the
-#    run from t sqrt(g/d) = 19: the ratio changes by up to a factor 3 from
-#    one step to the next, so one snapshot is one draw of it.
-#  dynamicDecayWindow fraction: Shao & Gotoh, at 30-45 the dynamic pressure
+#  frontPressureSteps T:lo:hi:share: Shao & Gotoh, at t sqrt(g/d) = 20 the
+#    pressure in the still water just in front of the breaking front reaches
+#    about twice the hydrostatic value: sum p / sum p_hydrostatic over the bed
+#    layer (within 2 dx of the bed) in the 1 d in front of the front face (the
+#    profile's steepest descent), "about twice" as 2 +- 25%, [1.5, 2.5], on at
+#    least 90% of the time steps within t sqrt(g/d) = 20 -+ 0.1 (issue #15's
+#    single-state form of the finding), which the window tests write by
+#    continuing the run from t sqrt(g/d) = 19.
+#  dynamicDecaySteps fraction: Shao & Gotoh, at 30-45 the dynamic pressure
 #    has mostly vanished: the median |p_dynamic| over each panel of Fig. 3,
-#    averaged over the 15 states of its window, at 30 and at 45 below half
-#    its value at 20.
+#    its median over the time steps of its window, at 30 and at 45 at most
+#    half its value at 20.
 #  mass: no particle lost (through the beach or out of the domain), the
 #    fluid count at every snapshot that of t = 0 (the mass is uniform).
 isph_solitary_wave_tests(full validation
@@ -143,8 +142,8 @@ isph_solitary_wave_tests(full validation
   runup:0.46:0.1
   mass)
 
-# The windows around the three instants of Fig. 3 (about 10 s each), then
-# the two pressure findings over them.
+# The windows around the three instants of Fig. 3 (every step; about 20 s
+# each), then the two pressure findings on their steps.
 set(solitary_case "${CMAKE_CURRENT_BINARY_DIR}/solitaryWaveRunup-full/tutorials/solitaryWaveRunup")
 foreach(T 20 30 45)
   add_test(NAME solitaryWaveRunup.full.window_${T}
@@ -153,12 +152,12 @@ foreach(T 20 30 45)
     FIXTURES_REQUIRED solitaryWaveRunup_full_run FIXTURES_SETUP solitaryWaveRunup_full_windows
     LABELS validation ENVIRONMENT "OMP_NUM_THREADS=1;BIN_DIR=${ISPH_BIN_DIR}" TIMEOUT 600)
 endforeach()
-add_test(NAME solitaryWaveRunup.full.frontPressureWindow_20_1.5_2.5
-         COMMAND "${ISPH_SOLITARY_SCRIPT}" frontPressureWindow "${solitary_case}" 20 1.5 2.5)
-add_test(NAME solitaryWaveRunup.full.dynamicDecayWindow_0.5
-         COMMAND "${ISPH_SOLITARY_SCRIPT}" dynamicDecayWindow "${solitary_case}" 0.5)
-set_tests_properties(solitaryWaveRunup.full.frontPressureWindow_20_1.5_2.5
-                     solitaryWaveRunup.full.dynamicDecayWindow_0.5 PROPERTIES
+add_test(NAME solitaryWaveRunup.full.frontPressureSteps_20_1.5_2.5_0.9
+         COMMAND "${ISPH_SOLITARY_SCRIPT}" frontPressureSteps "${solitary_case}" 20 1.5 2.5 0.9)
+add_test(NAME solitaryWaveRunup.full.dynamicDecaySteps_0.5
+         COMMAND "${ISPH_SOLITARY_SCRIPT}" dynamicDecaySteps "${solitary_case}" 0.5)
+set_tests_properties(solitaryWaveRunup.full.frontPressureSteps_20_1.5_2.5_0.9
+                     solitaryWaveRunup.full.dynamicDecaySteps_0.5 PROPERTIES
   FIXTURES_REQUIRED "solitaryWaveRunup_full_run;solitaryWaveRunup_full_windows" LABELS validation)
 
 # Coarse variant, dx = d/8: the wave is 2.2 spacings high and loses a third

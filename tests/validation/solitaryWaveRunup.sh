@@ -20,25 +20,23 @@
 #   solitaryWaveRunup.sh mass CASE_DIR
 #       no particle removed, the fluid count at every snapshot that of t = 0
 #   solitaryWaveRunup.sh window CASE_DIR T     (the programs from $BIN_DIR, else PATH)
-#       continues the finished run from its written time T - 1 to T + 0.1 in
-#       CASE_DIR/postProcessing/window/T, writing every second step, and
-#       post-processes the 15 states within t sqrt(g/d) = T -+ 0.1
-#   solitaryWaveRunup.sh frontPressureWindow CASE_DIR T LO HI
+#       continues the finished run from its written time T - 1 in
+#       CASE_DIR/postProcessing/window/T and writes every time step within
+#       t sqrt(g/d) = T -+ 0.1, post-processed
+#   solitaryWaveRunup.sh frontPressureSteps CASE_DIR T LO HI SHARE
 #       the pressure on the bed just in front of the breaking front over its
-#       hydrostatic value (frontRatio below), averaged over the window around
-#       T, in [LO, HI]
-#   solitaryWaveRunup.sh dynamicDecayWindow CASE_DIR FRACTION
+#       hydrostatic value (frontRatio below) in [LO, HI] on at least SHARE of
+#       the steps of the window around T
+#   solitaryWaveRunup.sh dynamicDecaySteps CASE_DIR FRACTION
 #       the median |p_dynamic| over each panel of Fig. 3 (panelMedian below),
-#       averaged over the windows around 20, 30, 45: at 30 and 45 below
-#       FRACTION of its value at 20
+#       its median over the steps of the windows around 20, 30, 45: at 30 and
+#       45 at most FRACTION of its value at 20
 #
-# Why windows: the pressure field of the paper's scheme changes from one step
-# to the next by more than the findings measure (the front ratio at
-# t sqrt(g/d) = 20 took values from 0.34 to 3.10 at states two steps apart),
-# so a single written snapshot is one draw of it.  0.2 in t sqrt(g/d) is 30 ms,
-# short against the breaking (2 in t sqrt(g/d)), and the continued run keeps
-# the tutorial's step (two steps of 0.975 ms between writes, as the tutorial's
-# 150 per written interval).
+# Why every step: the pressure field of the paper's scheme changes from one
+# step to the next by about as much as the findings measure, so the findings
+# are held on single states, each step within 0.2 in t sqrt(g/d) (30 ms,
+# short against the breaking, 2 in t sqrt(g/d)); the continued run keeps the
+# tutorial's time step control (writing every step does not shorten it).
 # Each check prints the measured numbers and exits 1 when they miss.
 set -u
 mode=$1
@@ -109,6 +107,7 @@ run)
         cp "$src"/tutorials/solitaryWaveRunup/system/sample*Dict \
            "$src"/tutorials/solitaryWaveRunup/system/dynamicPressureDict "$case_dir/system/"
         cp -r "$src"/tutorials/solitaryWaveRunup/{Allrun,plot,validation} "$case_dir/"
+        cp "$src/etc/RunFunctions" "$src/etc/bashrc" "$work/etc/" || exit 1
         rm -rf "$case_dir"/log.dynamicPressure "$case_dir"/log.sample* "$case_dir"/log.particlesToCsv \
                "$case_dir"/postProcessing
     else
@@ -186,53 +185,62 @@ window)
     rm -rf "$w"
     mkdir -p "$w" || exit 1
     cp -r "$case_dir/constant" "$case_dir/system" "$case_dir/validation" "$case_dir/$start" "$w/" || exit 1
-    # Written every 1/75 of sqrt(d/g) (two of the tutorial's steps), to the
-    # 82nd write, t sqrt(g/d) = T + 0.093; the last 15 writes are kept.
-    interval=$(awk -v s="$s" 'BEGIN { printf "%.10g", s / 75 }')
-    end=$(awk -v t0="$start" -v s="$s" 'BEGIN { printf "%.10g", t0 + 82 * s / 75 }')
-    sed -i "s/^startFrom .*/startFrom       latestTime;/; s/^endTime .*/endTime         $end;/;
-            s/^writeInterval .*/writeInterval   $interval;/; s/^purgeWrite .*/purgeWrite      15;/;
-            s/^timePrecision .*/timePrecision   8;/" "$w/system/controlDict"
-    (cd "$w" && isphFoam >log.isphFoam 2>&1) || fail "isphFoam in $w (log.isphFoam)"
+    # Continued from T - 1 to T - 0.1 (written at its end only), then to
+    # T + 0.1 written every time step: the states of every step within
+    # t sqrt(g/d) = T -+ 0.1.
+    first=$(awk -v t0="$start" -v s="$s" 'BEGIN { printf "%.10g", t0 + 0.9 * s }')
+    end=$(awk -v t0="$start" -v s="$s" 'BEGIN { printf "%.10g", t0 + 1.1 * s }')
+    sed -i "s/^startFrom .*/startFrom       latestTime;/; s/^endTime .*/endTime         $first;/;
+            s/^writeInterval .*/writeInterval   $(awk -v s="$s" 'BEGIN { printf "%.10g", 0.9 * s }');/;
+            s/^purgeWrite .*/purgeWrite      0;/; s/^timePrecision .*/timePrecision   8;/" "$w/system/controlDict"
+    (cd "$w" && isphFoam >log.isphFoam 2>&1) || fail "isphFoam to t sqrt(g/d) = $T - 0.1 in $w (log.isphFoam)"
     rm -rf "${w:?}/$start"
+    sed -i "s/^endTime .*/endTime         $end;/; s/^writeControl .*/writeControl    timeStep;/;
+            s/^writeInterval .*/writeInterval   1;/" "$w/system/controlDict"
+    (cd "$w" && isphFoam >log.isphFoam.everyStep 2>&1) ||
+        fail "isphFoam from t sqrt(g/d) = $T - 0.1 in $w (log.isphFoam.everyStep)"
     (cd "$w" && dynamicPressure >log.dynamicPressure 2>&1 && sampleSurface >log.sampleSurface 2>&1 &&
         particlesToCsv >log.particlesToCsv 2>&1) || fail "post-processing in $w"
     ls "$w/postProcessing/particlesToCsv" | sed 's/\.csv$//' | sort -g >"$w/states"
     n=$(wc -l <"$w/states")
-    [ "$n" -eq 15 ] || fail "$n states in the window at t sqrt(g/d) = $T, 15 expected"
-    echo "t sqrt(g/d) = $T: 15 states from $(head -1 "$w/states") s to $(tail -1 "$w/states") s in $w"
+    # 0.2 in t sqrt(g/d) is about 30 of the tutorial's steps of about 1 ms.
+    [ "$n" -ge 20 ] || fail "$n states in the window at t sqrt(g/d) = $T, at least 20 expected"
+    echo "t sqrt(g/d) = $T: $n states, every step from $(head -1 "$w/states") s to $(tail -1 "$w/states") s in $w"
     ;;
-frontPressureWindow)
-    case_dir=$1 T=$2 lo=$3 hi=$4
+frontPressureSteps)
+    case_dir=$1 T=$2 lo=$3 hi=$4 share=$5
     w="$case_dir/postProcessing/window/$T"
-    sum=0 count=0 lowest="" highest=""
+    ratios=""
     for t in $(windowStates "$case_dir" "$T"); do
         read -r xf n ratio < <(frontRatio "$w/postProcessing/sampleSurface/$t/surface.dat" "$w/postProcessing/particlesToCsv/$t.csv")
         [ "$n" -ge 5 ] || fail "only $n particles in the bed layer in front of the front at $t s"
         printf '  %s s: front at x/d = %s, %d particles, p / p_hydrostatic = %s\n' "$t" "$xf" "$n" "$ratio"
-        read -r sum count lowest highest < <(awk -v s="$sum" -v c="$count" -v lo="$lowest" -v hi="$highest" -v r="$ratio" \
-            'BEGIN { if (lo == "" || r < lo) lo = r; if (hi == "" || r > hi) hi = r; print s + r, c + 1, lo, hi }')
+        ratios+=" $ratio"
     done
-    mean=$(awk -v s="$sum" -v c="$count" 'BEGIN { printf "%.4f", s / c }')
-    echo "t sqrt(g/d) = $T -+ 0.1: p / p_hydrostatic in front of the front, mean of $count states $mean (from $lowest to $highest; bounds $lo .. $hi)"
-    awk -v r="$mean" -v lo="$lo" -v hi="$hi" 'BEGIN { exit !(r >= lo && r <= hi) }' ||
-        fail "p / p_hydrostatic in front of the breaking front, averaged over t sqrt(g/d) = $T -+ 0.1, = $mean, not in [$lo, $hi]"
+    read -r count inside fraction lowest median highest < <(echo "$ratios" | tr ' ' '\n' | sed '/^$/d' | sort -g |
+        awk -v lo="$lo" -v hi="$hi" '{ r[NR] = $1; if ($1 >= lo && $1 <= hi) k++ }
+            END { m = NR % 2 ? r[(NR + 1) / 2] : (r[NR / 2] + r[NR / 2 + 1]) / 2;
+                  printf "%d %d %.3f %s %.4f %s\n", NR, k, k / NR, r[1], m, r[NR] }')
+    echo "t sqrt(g/d) = $T -+ 0.1, every step: p / p_hydrostatic in front of the front in [$lo, $hi] on $inside of $count steps ($fraction; bound $share), median $median, from $lowest to $highest"
+    awk -v f="$fraction" -v s="$share" 'BEGIN { exit !(f >= s) }' ||
+        fail "p / p_hydrostatic in front of the breaking front in [$lo, $hi] on $fraction of the steps within t sqrt(g/d) = $T -+ 0.1, below $share"
     ;;
-dynamicDecayWindow)
+dynamicDecaySteps)
     case_dir=$1 fraction=$2
-    declare -A mean
+    declare -A median
     for T in 20 30 45; do
         w="$case_dir/postProcessing/window/$T"
         list=""
         for t in $(windowStates "$case_dir" "$T"); do
             list+=" $(panelMedian "$w/postProcessing/particlesToCsv/$t.csv" $(panel "$T"))"
         done
-        mean[$T]=$(echo "$list" | awk '{ for (i = 1; i <= NF; i++) s += $i; printf "%.4f", s / NF }')
-        echo "  t sqrt(g/d) = $T -+ 0.1: medians$list"
+        median[$T]=$(echo "$list" | tr ' ' '\n' | sed '/^$/d' | sort -g |
+            awk '{ r[NR] = $1 } END { printf "%.4f", NR % 2 ? r[(NR + 1) / 2] : (r[NR / 2] + r[NR / 2 + 1]) / 2 }')
+        echo "  t sqrt(g/d) = $T -+ 0.1, each step's median:$list"
     done
-    echo "median |p_dynamic|/(rho g d) in Fig. 3's panels, mean over 15 states each: ${mean[20]} at t sqrt(g/d) = 20, ${mean[30]} at 30, ${mean[45]} at 45 (bound: below $fraction of the value at 20)"
-    awk -v a="${mean[20]}" -v b="${mean[30]}" -v c="${mean[45]}" -v f="$fraction" 'BEGIN { exit !(b < f * a && c < f * a) }' ||
-        fail "the dynamic pressure has not mostly vanished by 30-45 (${mean[30]}, ${mean[45]} against ${mean[20]} at 20)"
+    echo "median |p_dynamic|/(rho g d) in Fig. 3's panels, the median over every step of each window: ${median[20]} at t sqrt(g/d) = 20, ${median[30]} at 30, ${median[45]} at 45 (bound: at most $fraction of the value at 20)"
+    awk -v a="${median[20]}" -v b="${median[30]}" -v c="${median[45]}" -v f="$fraction" 'BEGIN { exit !(b <= f * a && c <= f * a) }' ||
+        fail "the dynamic pressure has not mostly vanished by 30-45 (${median[30]}, ${median[45]} against ${median[20]} at 20)"
     ;;
 mass)
     case_dir=$1

@@ -12,6 +12,8 @@
 #      <tree>/etc/bashrc, and runs nothing;
 #    - after . <prefix>/etc/bashrc, Allrun runs every step with the installed
 #      programs, exits 0 and log.isphFoam ends with "End";
+#    - Allrun again skips every step already run (OpenFOAM's runApplication)
+#      and leaves the results as they are;
 #    - Allclean then leaves the case as it was copied (diff -r);
 #    - a failing step (particleSetup on a negative spacing) stops Allrun,
 #      non-zero, naming the program, the case and the log, before isphFoam.
@@ -112,6 +114,18 @@ for log in log.particleSetup log.sampleLeadingEdge log.dynamicPressure log.sampl
 done
 echo "with $prefix/etc/bashrc: Allrun exit status 0 in $((SECONDS - start)) s:"
 sed 's/^/    /' "$run/out.Allrun"
+
+# --- 3b'. Allrun again: what has run is skipped, the results are kept -----
+cp "$c/log.isphFoam" "$run/log.isphFoam.first"
+status=0
+"${cleanEnv[@]}" bash -c '. "$1/etc/bashrc" && cd "$2" && ./Allrun' _ "$prefix" "$c" >"$run/out.again" 2>&1 || status=$?
+[ "$status" -eq 0 ] || { show "$run/out.again"; fail "a second Allrun exited $status"; }
+for app in particleSetup isphFoam; do
+    grep -q "$app already run on case .*skipped" "$run/out.again" ||
+        { show "$run/out.again"; fail "a second Allrun did not say that $app was skipped"; }
+done
+cmp -s "$c/log.isphFoam" "$run/log.isphFoam.first" || fail "a second Allrun changed log.isphFoam"
+echo "Allrun again: exit status 0, every step skipped, log.isphFoam unchanged"
 
 # --- 3c. Allclean: back to the copied case --------------------------------
 "${cleanEnv[@]}" bash -c '. "$1/etc/bashrc" && cd "$2" && ./Allclean' _ "$prefix" "$c" >"$run/out.Allclean" 2>&1 ||

@@ -142,7 +142,7 @@ isph_solitary_wave_tests(full validation
   runup:0.46:0.1
   mass)
 
-# The windows around the three instants of Fig. 3 (every step; about 20 s
+# The windows around the three instants of Fig. 3 (every step; about 15 s
 # each), then the two pressure findings on their steps.
 set(solitary_case "${CMAKE_CURRENT_BINARY_DIR}/solitaryWaveRunup-full/tutorials/solitaryWaveRunup")
 foreach(T 20 30 45)

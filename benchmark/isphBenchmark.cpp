@@ -336,6 +336,7 @@ int main(int argc, char* argv[])
     // As every program: passive waiting unless OMP_WAIT_POLICY is set (so
     // OMP_WAIT_POLICY=active measures the spinning runtime).
     waitPassivelyUnlessAsked(argv);
+    keepFreedMemory();
     try
     {
         const Options o = parse(argc, argv);

@@ -5,6 +5,7 @@
 #include <cstdlib>
 #include <exception>
 #include <iostream>
+#include <malloc.h>
 #include <unistd.h>
 
 namespace isph
@@ -25,9 +26,23 @@ void waitPassivelyUnlessAsked(char* argv[])
     // exec failed (no /proc): carry on with the runtime's default.
 }
 
+void keepFreedMemory()
+{
+    // A step frees and allocates the same large arrays again (the matrix,
+    // the multigrid levels, the reordered fields).  glibc serves blocks above
+    // its mmap threshold with fresh pages and returns them on free, so every
+    // step paid a page fault and a zeroing per page: 4.6 % of a step at
+    // 89 216 particles (perf, the kernel's page-fault handler).  A fixed
+    // threshold at its maximum (32 MiB on 64-bit) and no trimming keep freed
+    // blocks in the heap for the next step.
+    ::mallopt(M_MMAP_THRESHOLD, 32 * 1024 * 1024);
+    ::mallopt(M_TRIM_THRESHOLD, 1024 * 1024 * 1024);
+}
+
 int runApplication(CommandLine& args, int argc, char* argv[], const std::function<void()>& body)
 {
     waitPassivelyUnlessAsked(argv);
+    keepFreedMemory();
     try
     {
         args.parse(argc, argv);

@@ -14,6 +14,11 @@ namespace isph
 // once.  runApplication calls it first; isphBenchmark calls it itself.
 void waitPassivelyUnlessAsked(char* argv[]);
 
+// Keeps freed memory in the process's heap for reuse (glibc mallopt), so
+// that the arrays a step allocates again do not fault fresh pages in.
+// runApplication calls it; isphBenchmark calls it itself.
+void keepFreedMemory();
+
 int runApplication(CommandLine& args, int argc, char* argv[], const std::function<void()>& body);
 
 } // namespace isph

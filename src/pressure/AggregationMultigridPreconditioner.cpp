@@ -153,6 +153,31 @@ void galerkin(std::size_t n, const int* outer, const int* inner, const scalar* v
         }
     }
 }
+// Sorts each row's columns (the cycle finds a row's lower and upper parts
+// by the diagonal's position); Galerkin rows come in order of first sight.
+void sortRows(Csr& m)
+{
+    const std::size_t n = m.outer.size() - 1;
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        // Insertion sort: rows hold a few tens of entries.
+        for (int e = m.outer[i] + 1; e < m.outer[i + 1]; ++e)
+        {
+            const int col = m.inner[static_cast<std::size_t>(e)];
+            const scalar val = m.value[static_cast<std::size_t>(e)];
+            int k = e - 1;
+            while (k >= m.outer[i] && m.inner[static_cast<std::size_t>(k)] > col)
+            {
+                m.inner[static_cast<std::size_t>(k) + 1] = m.inner[static_cast<std::size_t>(k)];
+                m.value[static_cast<std::size_t>(k) + 1] = m.value[static_cast<std::size_t>(k)];
+                --k;
+            }
+            m.inner[static_cast<std::size_t>(k) + 1] = col;
+            m.value[static_cast<std::size_t>(k) + 1] = val;
+        }
+    }
+}
 } // namespace
 
 bool AggregationMultigridPreconditioner::build(const SparseMatrix& A,
@@ -166,28 +191,33 @@ bool AggregationMultigridPreconditioner::build(const SparseMatrix& A,
         fine.n = static_cast<std::size_t>(A.rows());
         fine.outer = A.outerIndexPtr();
         fine.inner = A.innerIndexPtr();
-        fine.value = A.valuePtr();
+        fine.ownValue.assign(A.valuePtr(), A.valuePtr() + A.nonZeros());
+        fine.value = fine.ownValue.data();
         fine.diagonal = diagonalPosition;
         levels_.push_back(std::move(fine));
     }
     std::vector<int> first, second;
-    Csr half;
+    Csr half, c;
+    // The aggregation and the Galerkin sums read the double-precision values
+    // (a coarse row sums entries that nearly cancel); each level keeps them in
+    // single precision for the cycle.
+    const scalar* values = A.valuePtr();
     while (levels_.back().n > coarsestSize && levels_.size() < maxLevels)
     {
         Level& L = levels_.back();
-        const std::size_t n1 = pairwise(L.n, L.outer, L.inner, L.value, first);
-        galerkin(L.n, L.outer, L.inner, L.value, first, n1, half);
+        const std::size_t n1 = pairwise(L.n, L.outer, L.inner, values, first);
+        galerkin(L.n, L.outer, L.inner, values, first, n1, half);
         const std::size_t n2 =
             pairwise(n1, half.outer.data(), half.inner.data(), half.value.data(), second);
         if (2 * n2 > L.n)
             break; // no longer coarsening: the cycle ends here
         Level coarse;
         coarse.n = n2;
-        Csr c;
         galerkin(n1, half.outer.data(), half.inner.data(), half.value.data(), second, n2, c);
-        coarse.ownOuter = std::move(c.outer);
-        coarse.ownInner = std::move(c.inner);
-        coarse.ownValue = std::move(c.value);
+        sortRows(c);
+        coarse.ownOuter = c.outer;
+        coarse.ownInner = c.inner;
+        coarse.ownValue.assign(c.value.begin(), c.value.end());
         coarse.outer = coarse.ownOuter.data();
         coarse.inner = coarse.ownInner.data();
         coarse.value = coarse.ownValue.data();
@@ -211,12 +241,20 @@ bool AggregationMultigridPreconditioner::build(const SparseMatrix& A,
         for (std::size_t i = 0; i < L.n; ++i)
             L.aggregate[i] = second[static_cast<std::size_t>(first[i])];
         levels_.push_back(std::move(coarse));
+        // The next pass reads this level's sums in double precision.
+        std::swap(coarseValues_, c.value);
+        values = coarseValues_.data();
     }
     for (Level& L : levels_)
     {
         L.x.assign(L.n, 0);
         L.b.assign(L.n, 0);
         L.r.assign(L.n, 0);
+        L.inverseDiagonal.resize(L.n);
+        for (std::size_t i = 0; i < L.n; ++i)
+            L.inverseDiagonal[i] = 1 / static_cast<scalar>(L.value[L.diagonal[i]]);
+        if (&L != &levels_.back())
+            groupMembers(L);
     }
     const Level& C = levels_.back();
     denseCoarsest_ = C.n <= maxDenseSize;
@@ -238,6 +276,23 @@ bool AggregationMultigridPreconditioner::build(const SparseMatrix& A,
     return true;
 }
 
+void AggregationMultigridPreconditioner::groupMembers(Level& L) const
+{
+    // The fine nodes of each coarse node, so that the restriction runs by
+    // coarse row in parallel.
+    const std::size_t groups = levels_[static_cast<std::size_t>(&L - levels_.data()) + 1].n;
+    L.memberStart.assign(groups + 1, 0);
+    for (std::size_t i = 0; i < L.n; ++i)
+        ++L.memberStart[static_cast<std::size_t>(L.aggregate[i]) + 1];
+    for (std::size_t I = 0; I < groups; ++I)
+        L.memberStart[I + 1] += L.memberStart[I];
+    L.members.resize(L.n);
+    std::vector<int> fill(L.memberStart.begin(), L.memberStart.end() - 1);
+    for (std::size_t i = 0; i < L.n; ++i)
+        L.members[static_cast<std::size_t>(fill[static_cast<std::size_t>(L.aggregate[i])]++)] =
+            static_cast<int>(i);
+}
+
 void AggregationMultigridPreconditioner::gaussSeidel(const Level& L, bool forward) const
 {
     const auto n = static_cast<long>(L.n);
@@ -247,7 +302,7 @@ void AggregationMultigridPreconditioner::gaussSeidel(const Level& L, bool forwar
         scalar s = L.b[i];
         for (int e = L.outer[i]; e < L.outer[i + 1]; ++e)
             s -= L.value[e] * L.x[static_cast<std::size_t>(L.inner[e])];
-        L.x[i] += s / L.value[L.diagonal[i]];
+        L.x[i] += s * L.inverseDiagonal[i];
     }
 }
 
@@ -307,29 +362,38 @@ void AggregationMultigridPreconditioner::cycle(std::size_t l, int thread, int te
     for (std::size_t i = first; i < last; ++i)
     {
         scalar s = L.b[i];
-        for (int e = L.outer[i]; e < L.outer[i + 1]; ++e)
+        for (int e = L.outer[i]; e < L.diagonal[i]; ++e)
         {
             const int j = L.inner[e];
-            if (j >= lo && j < static_cast<int>(i))
+            if (j >= lo)
                 s -= L.value[e] * L.x[static_cast<std::size_t>(j)];
         }
-        L.x[i] = s / L.value[L.diagonal[i]];
+        L.x[i] = s * L.inverseDiagonal[i];
     }
     sync();
+    // The residual: the sweep made row i's in-block terms up to the diagonal
+    // sum to b_i, so only the columns after i and those of the blocks before
+    // are left (about half of each row read).
     for (std::size_t i = first; i < last; ++i)
     {
-        scalar s = L.b[i];
-        for (int e = L.outer[i]; e < L.outer[i + 1]; ++e)
+        scalar s = 0;
+        for (int e = L.outer[i]; e < L.diagonal[i] && L.inner[e] < lo; ++e)
+            s -= L.value[e] * L.x[static_cast<std::size_t>(L.inner[e])];
+        for (int e = L.diagonal[i] + 1; e < L.outer[i + 1]; ++e)
             s -= L.value[e] * L.x[static_cast<std::size_t>(L.inner[e])];
         L.r[i] = s;
     }
     sync();
     const Level& C = levels_[l + 1];
-    if (thread == 0)
     {
-        std::fill(C.b.begin(), C.b.end(), 0);
-        for (std::size_t i = 0; i < L.n; ++i)
-            C.b[static_cast<std::size_t>(L.aggregate[i])] += L.r[i];
+        const auto [cFirst, cLast] = rowRange(C.n, thread, team);
+        for (std::size_t I = cFirst; I < cLast; ++I)
+        {
+            scalar s = 0;
+            for (int k = L.memberStart[I]; k < L.memberStart[I + 1]; ++k)
+                s += L.r[static_cast<std::size_t>(L.members[static_cast<std::size_t>(k)])];
+            C.b[I] = s;
+        }
     }
     sync();
     cycle(l + 1, thread, team);
@@ -349,7 +413,7 @@ void AggregationMultigridPreconditioner::cycle(std::size_t l, int thread, int te
                                                   : L.r[static_cast<std::size_t>(j)];
             s -= L.value[e] * xj;
         }
-        L.x[k] += s / L.value[L.diagonal[k]];
+        L.x[k] += s * L.inverseDiagonal[k];
     }
     sync();
 }

@@ -20,8 +20,10 @@
 //     sweeps there instead).
 // Cycle: forward Gauss-Seidel, coarse-grid correction, backward
 // Gauss-Seidel, from a zero guess: a symmetric positive definite M^-1, as
-// the conjugate gradient needs.  The cycle runs on one thread (the
-// solver's matrix-vector work stays parallel).
+// the conjugate gradient needs.  Levels of at least parallelLevelSize
+// unknowns are smoothed by the whole team, one block of rows a thread
+// (Gauss-Seidel within a block, Jacobi between blocks); the smaller ones by
+// one thread.
 #include "pressure/Preconditioner.hpp"
 
 #include <Eigen/Dense>
@@ -53,11 +55,16 @@ private:
         // owned ones below.
         const int* outer = nullptr;
         const int* inner = nullptr;
-        const scalar* value = nullptr;
+        // The values in single precision: the cycle reads each level's
+        // matrix three times and is bound by that traffic; M^-1 stays a
+        // fixed symmetric operator, as the conjugate gradient needs.
+        const float* value = nullptr;
         std::vector<int> ownOuter, ownInner;
-        std::vector<scalar> ownValue;
-        std::vector<int> diagonal;  // position of (i, i)
+        std::vector<float> ownValue;
+        std::vector<int> diagonal;           // position of (i, i)
+        std::vector<scalar> inverseDiagonal; // 1 / a_ii
         std::vector<int> aggregate; // node -> node of the next level (all but the coarsest)
+        std::vector<int> memberStart, members; // the nodes of each node of the next level
         mutable std::vector<scalar> x, b, r;
     };
 
@@ -65,8 +72,10 @@ private:
     void cycle(std::size_t l, int thread, int team) const;
     void solveCoarsest() const;
     void gaussSeidel(const Level& L, bool forward) const;
+    void groupMembers(Level& L) const;
 
     std::vector<Level> levels_;
+    std::vector<scalar> coarseValues_; // the last coarse level's sums, in double precision
     bool denseCoarsest_ = true;
     Eigen::LLT<Eigen::MatrixXd> coarsest_;
 };

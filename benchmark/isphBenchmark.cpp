@@ -270,6 +270,7 @@ RunResult run(const Setup& s, int warmup, int steps, double endTime)
     result.times.sweeps = all.sweeps - atWarmup.sweeps;
     result.times.assembly = all.assembly - atWarmup.assembly;
     result.times.solve = all.solve - atWarmup.solve;
+    result.times.solveSetup = all.solveSetup - atWarmup.solveSetup;
     result.simulated = t;
     result.bytes = containerBytes(driver.fields(), s.settings.pressureSolver);
     result.particles = driver.particles().size();
@@ -291,6 +292,7 @@ struct Row
     double perStep = 0;    // wall seconds per step (median)
     double perStepMin = 0; // the fastest repeat (the least disturbed on a shared machine)
     double neighbours = 0, sweeps = 0, assembly = 0, solve = 0;
+    double setup = 0; // the preconditioner's build, part of solve
     double iterations = 0;
     double bytesPerParticle = 0;
     double rssPerParticle = 0;
@@ -307,16 +309,16 @@ void writeCsv(const fs::path& file, const std::string& solver, const std::vector
     if (!out)
         throw FatalError("cannot write " + tmp.string());
     std::fprintf(out, "kind,solver,fluid,particles,threads,ms_per_step,ms_per_step_min,"
-                      "neighbours_ms,sweeps_ms,assembly_ms,solve_ms,iterations,"
+                      "neighbours_ms,sweeps_ms,assembly_ms,solve_ms,setup_ms,iterations,"
                       "bytes_per_particle_containers,bytes_per_particle_rss,"
                       "simulated_s,steps,wall_s\n");
     auto line = [&](const char* kind, const Row& r, double simulated, int steps, double wall)
     {
         std::fprintf(
-            out, "%s,%s,%zu,%zu,%d,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%d,%.6g\n",
+            out, "%s,%s,%zu,%zu,%d,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%d,%.6g\n",
             kind, solver.c_str(), r.fluid, r.particles, r.threads, 1e3 * r.perStep,
             1e3 * r.perStepMin, 1e3 * r.neighbours, 1e3 * r.sweeps, 1e3 * r.assembly, 1e3 * r.solve,
-            r.iterations, r.bytesPerParticle, r.rssPerParticle, simulated, steps, wall);
+            1e3 * r.setup, r.iterations, r.bytesPerParticle, r.rssPerParticle, simulated, steps, wall);
     };
     for (const Row& r : rows)
         line("steps", r, 0, 0, 0);
@@ -358,7 +360,7 @@ int main(int argc, char* argv[])
             for (double threadCount : o.threads)
             {
                 omp_set_num_threads(static_cast<int>(threadCount));
-                std::vector<double> perStep, nb, sw, as, so, it, bytes;
+                std::vector<double> perStep, nb, sw, as, so, su, it, bytes;
                 std::size_t particles = 0;
                 for (int r = 0; r < o.repeats; ++r)
                 {
@@ -372,6 +374,7 @@ int main(int argc, char* argv[])
                     sw.push_back(res.times.sweeps / n);
                     as.push_back(res.times.assembly / n);
                     so.push_back(res.times.solve / n);
+                    su.push_back(res.times.solveSetup / n);
                     it.push_back(static_cast<double>(res.iterations) / n);
                     bytes.push_back(res.bytes);
                     particles = res.particles;
@@ -386,6 +389,7 @@ int main(int argc, char* argv[])
                 row.sweeps = median(sw);
                 row.assembly = median(as);
                 row.solve = median(so);
+                row.setup = median(su);
                 row.iterations = median(it);
                 row.bytesPerParticle = median(bytes) / static_cast<double>(particles);
                 row.rssPerParticle =
@@ -396,16 +400,16 @@ int main(int argc, char* argv[])
         }
 
         std::printf("pressure solver: %s\n\n", solverName.c_str());
-        std::printf("%8s %8s %3s | %9s %7s | %8s %8s %8s %8s | %6s | %10s | %8s %8s\n", "fluid",
-                    "total", "thr", "ms/step", "min", "neighb", "sweeps", "assembly", "solve",
-                    "iters", "p-steps/s", "B/p cont", "B/p RSS");
+        std::printf("%8s %8s %3s | %9s %7s | %8s %8s %8s %8s %8s | %6s | %10s | %8s %8s\n",
+                    "fluid", "total", "thr", "ms/step", "min", "neighb", "sweeps", "assembly",
+                    "solve", "(setup)", "iters", "p-steps/s", "B/p cont", "B/p RSS");
         for (const Row& r : rows)
         {
-            std::printf("%8zu %8zu %3d | %9.3f %7.3f | %8.3f %8.3f %8.3f %8.3f | %6.1f | %10.3g | "
-                        "%8.0f %8.0f\n",
+            std::printf("%8zu %8zu %3d | %9.3f %7.3f | %8.3f %8.3f %8.3f %8.3f %8.3f | %6.1f | "
+                        "%10.3g | %8.0f %8.0f\n",
                         r.fluid, r.particles, r.threads, 1e3 * r.perStep, 1e3 * r.perStepMin,
                         1e3 * r.neighbours, 1e3 * r.sweeps, 1e3 * r.assembly, 1e3 * r.solve,
-                        r.iterations, static_cast<double>(r.particles) / r.perStep,
+                        1e3 * r.setup, r.iterations, static_cast<double>(r.particles) / r.perStep,
                         r.bytesPerParticle, r.rssPerParticle);
         }
         std::printf("\n(ms/step: wall clock per step, median over the repeats, min: the fastest "
@@ -477,6 +481,7 @@ int main(int argc, char* argv[])
             endRow.sweeps = res.times.sweeps / n;
             endRow.assembly = res.times.assembly / n;
             endRow.solve = res.times.solve / n;
+            endRow.setup = res.times.solveSetup / n;
             endRow.iterations = static_cast<double>(res.iterations) / n;
             endRow.bytesPerParticle = res.bytes / static_cast<double>(res.particles);
             endSimulated = res.simulated;

@@ -105,6 +105,7 @@ void solveDensityCorrection(SolverFields& f, const SphModel& model, const SphSch
         ScopedTimer timer(f.times.solve);
         report.correctionSolve =
             solver.solve(f.poisson.matrix(), f.poisson.source(), f.poisson.solution());
+        f.times.solveSetup += report.correctionSolve.setupTime;
     }
     if (!report.correctionSolve.converged)
         return;
@@ -156,6 +157,7 @@ void solvePressure(SolverFields& f, const SphModel& model, const SphSchemes& sch
     {
         ScopedTimer timer(f.times.solve);
         report.solve = solver.solve(f.poisson.matrix(), f.poisson.source(), f.poisson.solution());
+        f.times.solveSetup += report.solve.setupTime;
     }
     if (report.solve.converged)
     {

@@ -32,6 +32,7 @@ struct PhaseTimes
     double sweeps = 0;     // viscous, density, surface, gradient, update
     double assembly = 0;   // pressure Poisson matrix and source
     double solve = 0;      // the linear solve
+    double solveSetup = 0; // of which the preconditioner's build (factorisation, hierarchy)
     double total() const { return neighbours + sweeps + assembly + solve; }
 };
 

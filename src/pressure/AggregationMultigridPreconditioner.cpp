@@ -1,5 +1,7 @@
 #include "pressure/AggregationMultigridPreconditioner.hpp"
 
+#include <omp.h>
+
 #include <algorithm>
 #include <cmath>
 
@@ -36,41 +38,64 @@ struct Csr
 
 // Pairs every node with its strongest unpaired negative coupling (if strong
 // enough); returns the number of pairs and singletons, map[i] their index.
+// The nodes are split into blocks (the rows [blocks[k], blocks[k + 1])),
+// one a thread, and a node pairs only within its block: the greedy pass is
+// sequential, so this is what lets the team share it.  The groups of block
+// k are numbered after those of the blocks before it, and `blocks` becomes
+// the coarse level's blocks.
 std::size_t pairwise(std::size_t n, const int* outer, const int* inner, const scalar* value,
-                     std::vector<int>& map)
+                     std::vector<int>& map, std::vector<std::size_t>& blocks)
 {
     map.assign(n, -1);
-    std::size_t groups = 0;
-    for (std::size_t i = 0; i < n; ++i)
+    const std::size_t blockCount = blocks.size() - 1;
+    std::vector<std::size_t> groupsOf(blockCount + 1, 0);
+#pragma omp parallel for schedule(static, 1) num_threads(static_cast<int>(blockCount))
+    for (std::size_t k = 0; k < blockCount; ++k)
     {
-        if (map[i] >= 0)
-            continue;
-        scalar strongest = 0;
-        for (int e = outer[i]; e < outer[i + 1]; ++e)
+        const auto lo = static_cast<int>(blocks[k]);
+        const auto hi = static_cast<int>(blocks[k + 1]);
+        int groups = 0;
+        for (int i = lo; i < hi; ++i)
         {
-            if (static_cast<std::size_t>(inner[e]) != i)
-                strongest = std::max(strongest, -value[e]);
-        }
-        int partner = -1;
-        scalar best = 0;
-        for (int e = outer[i]; e < outer[i + 1]; ++e)
-        {
-            const int j = inner[e];
-            if (static_cast<std::size_t>(j) == i || map[static_cast<std::size_t>(j)] >= 0)
+            if (map[static_cast<std::size_t>(i)] >= 0)
                 continue;
-            const scalar c = -value[e];
-            if (c > best && c >= strongCoupling * strongest)
+            scalar strongest = 0;
+            for (int e = outer[i]; e < outer[i + 1]; ++e)
             {
-                best = c;
-                partner = j;
+                if (inner[e] != i)
+                    strongest = std::max(strongest, -value[e]);
             }
+            int partner = -1;
+            scalar best = 0;
+            for (int e = outer[i]; e < outer[i + 1]; ++e)
+            {
+                const int j = inner[e];
+                if (j == i || j < lo || j >= hi || map[static_cast<std::size_t>(j)] >= 0)
+                    continue;
+                const scalar c = -value[e];
+                if (c > best && c >= strongCoupling * strongest)
+                {
+                    best = c;
+                    partner = j;
+                }
+            }
+            map[static_cast<std::size_t>(i)] = groups;
+            if (partner >= 0)
+                map[static_cast<std::size_t>(partner)] = groups;
+            ++groups;
         }
-        map[i] = static_cast<int>(groups);
-        if (partner >= 0)
-            map[static_cast<std::size_t>(partner)] = static_cast<int>(groups);
-        ++groups;
+        groupsOf[k + 1] = static_cast<std::size_t>(groups);
     }
-    return groups;
+    for (std::size_t k = 0; k < blockCount; ++k)
+        groupsOf[k + 1] += groupsOf[k];
+#pragma omp parallel for schedule(static, 1) num_threads(static_cast<int>(blockCount))
+    for (std::size_t k = 0; k < blockCount; ++k)
+    {
+        for (std::size_t i = blocks[k]; i < blocks[k + 1]; ++i)
+            map[i] += static_cast<int>(groupsOf[k]);
+    }
+    blocks = groupsOf;
+    return groupsOf.back();
 }
 
 // P^T A P for the piecewise-constant P of `map`: the sum of A's entries
@@ -191,13 +216,27 @@ bool AggregationMultigridPreconditioner::build(const SparseMatrix& A,
         fine.n = static_cast<std::size_t>(A.rows());
         fine.outer = A.outerIndexPtr();
         fine.inner = A.innerIndexPtr();
-        fine.ownValue.assign(A.valuePtr(), A.valuePtr() + A.nonZeros());
+        fine.ownValue.resize(static_cast<std::size_t>(A.nonZeros()));
+        const scalar* a = A.valuePtr();
+#pragma omp parallel for schedule(static)
+        for (Eigen::Index e = 0; e < A.nonZeros(); ++e)
+            fine.ownValue[static_cast<std::size_t>(e)] = static_cast<float>(a[e]);
         fine.value = fine.ownValue.data();
         fine.diagonal = diagonalPosition;
         levels_.push_back(std::move(fine));
     }
     std::vector<int> first, second;
     Csr half, c;
+    // The aggregation's blocks: one a thread on the finest level, each
+    // level's made of the aggregates of the one above.
+    const auto threads = static_cast<std::size_t>(std::max(1, omp_get_max_threads()));
+    std::vector<std::size_t> blocks(std::max<std::size_t>(1, std::min(threads, levels_.back().n)) +
+                                    1);
+    for (std::size_t k = 0; k < blocks.size(); ++k)
+        blocks[k] = rowRange(levels_.back().n, static_cast<int>(k),
+                             static_cast<int>(blocks.size() - 1))
+                        .first;
+    blocks.back() = levels_.back().n;
     // The aggregation and the Galerkin sums read the double-precision values
     // (a coarse row sums entries that nearly cancel); each level keeps them in
     // single precision for the cycle.
@@ -205,10 +244,10 @@ bool AggregationMultigridPreconditioner::build(const SparseMatrix& A,
     while (levels_.back().n > coarsestSize && levels_.size() < maxLevels)
     {
         Level& L = levels_.back();
-        const std::size_t n1 = pairwise(L.n, L.outer, L.inner, values, first);
+        const std::size_t n1 = pairwise(L.n, L.outer, L.inner, values, first, blocks);
         galerkin(L.n, L.outer, L.inner, values, first, n1, half);
         const std::size_t n2 =
-            pairwise(n1, half.outer.data(), half.inner.data(), half.value.data(), second);
+            pairwise(n1, half.outer.data(), half.inner.data(), half.value.data(), second, blocks);
         if (2 * n2 > L.n)
             break; // no longer coarsening: the cycle ends here
         Level coarse;
@@ -238,6 +277,7 @@ bool AggregationMultigridPreconditioner::build(const SparseMatrix& A,
             }
         }
         L.aggregate.resize(L.n);
+#pragma omp parallel for schedule(static)
         for (std::size_t i = 0; i < L.n; ++i)
             L.aggregate[i] = second[static_cast<std::size_t>(first[i])];
         levels_.push_back(std::move(coarse));
@@ -251,6 +291,7 @@ bool AggregationMultigridPreconditioner::build(const SparseMatrix& A,
         L.b.assign(L.n, 0);
         L.r.assign(L.n, 0);
         L.inverseDiagonal.resize(L.n);
+#pragma omp parallel for schedule(static) if (L.n >= parallelLevelSize)
         for (std::size_t i = 0; i < L.n; ++i)
             L.inverseDiagonal[i] = 1 / static_cast<scalar>(L.value[L.diagonal[i]]);
         if (&L != &levels_.back())

@@ -81,7 +81,10 @@ SolverPerformance ConjugateGradient::solve(const SparseMatrix& Ain, const Scalar
         Aptr = &compressedCopy;
     }
     const SparseMatrix& A = *Aptr;
-    if (!findDiagonal(A, perf.message) || !preconditioner_->build(A, diagonal_, perf.message))
+    const double setupStart = omp_get_wtime();
+    const bool built = findDiagonal(A, perf.message) && preconditioner_->build(A, diagonal_, perf.message);
+    perf.setupTime = omp_get_wtime() - setupStart;
+    if (!built)
     {
         perf.initialResidual = normalisedResidual(A, bField, xField);
         perf.finalResidual = perf.initialResidual;

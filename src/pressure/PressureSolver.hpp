@@ -34,6 +34,7 @@ struct SolverPerformance
     scalar initialResidual = 0;
     scalar finalResidual = 0;
     int iterations = 0;
+    double setupTime = 0; // wall-clock seconds spent building the preconditioner
     bool converged = false;
     std::string message; // why it failed, when it did
 };

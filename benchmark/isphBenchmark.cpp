@@ -315,10 +315,12 @@ void writeCsv(const fs::path& file, const std::string& solver, const std::vector
     auto line = [&](const char* kind, const Row& r, double simulated, int steps, double wall)
     {
         std::fprintf(
-            out, "%s,%s,%zu,%zu,%d,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%d,%.6g\n",
+            out,
+            "%s,%s,%zu,%zu,%d,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%d,%.6g\n",
             kind, solver.c_str(), r.fluid, r.particles, r.threads, 1e3 * r.perStep,
             1e3 * r.perStepMin, 1e3 * r.neighbours, 1e3 * r.sweeps, 1e3 * r.assembly, 1e3 * r.solve,
-            1e3 * r.setup, r.iterations, r.bytesPerParticle, r.rssPerParticle, simulated, steps, wall);
+            1e3 * r.setup, r.iterations, r.bytesPerParticle, r.rssPerParticle, simulated, steps,
+            wall);
     };
     for (const Row& r : rows)
         line("steps", r, 0, 0, 0);
@@ -400,9 +402,9 @@ int main(int argc, char* argv[])
         }
 
         std::printf("pressure solver: %s\n\n", solverName.c_str());
-        std::printf("%8s %8s %3s | %9s %7s | %8s %8s %8s %8s %8s | %6s | %10s | %8s %8s\n",
-                    "fluid", "total", "thr", "ms/step", "min", "neighb", "sweeps", "assembly",
-                    "solve", "(setup)", "iters", "p-steps/s", "B/p cont", "B/p RSS");
+        std::printf("%8s %8s %3s | %9s %7s | %8s %8s %8s %8s %8s | %6s | %10s | %8s %8s\n", "fluid",
+                    "total", "thr", "ms/step", "min", "neighb", "sweeps", "assembly", "solve",
+                    "(setup)", "iters", "p-steps/s", "B/p cont", "B/p RSS");
         for (const Row& r : rows)
         {
             std::printf("%8zu %8zu %3d | %9.3f %7.3f | %8.3f %8.3f %8.3f %8.3f %8.3f | %6.1f | "

@@ -49,7 +49,7 @@ std::size_t pairwise(std::size_t n, const int* outer, const int* inner, const sc
     map.assign(n, -1);
     const std::size_t blockCount = blocks.size() - 1;
     std::vector<std::size_t> groupsOf(blockCount + 1, 0);
-#pragma omp parallel for schedule(static, 1) num_threads(static_cast<int>(blockCount))
+#pragma omp parallel for schedule(static, 1) num_threads(static_cast <int>(blockCount))
     for (std::size_t k = 0; k < blockCount; ++k)
     {
         const auto lo = static_cast<int>(blocks[k]);
@@ -88,7 +88,7 @@ std::size_t pairwise(std::size_t n, const int* outer, const int* inner, const sc
     }
     for (std::size_t k = 0; k < blockCount; ++k)
         groupsOf[k + 1] += groupsOf[k];
-#pragma omp parallel for schedule(static, 1) num_threads(static_cast<int>(blockCount))
+#pragma omp parallel for schedule(static, 1) num_threads(static_cast <int>(blockCount))
     for (std::size_t k = 0; k < blockCount; ++k)
     {
         for (std::size_t i = blocks[k]; i < blocks[k + 1]; ++i)
@@ -233,9 +233,9 @@ bool AggregationMultigridPreconditioner::build(const SparseMatrix& A,
     std::vector<std::size_t> blocks(std::max<std::size_t>(1, std::min(threads, levels_.back().n)) +
                                     1);
     for (std::size_t k = 0; k < blocks.size(); ++k)
-        blocks[k] = rowRange(levels_.back().n, static_cast<int>(k),
-                             static_cast<int>(blocks.size() - 1))
-                        .first;
+        blocks[k] =
+            rowRange(levels_.back().n, static_cast<int>(k), static_cast<int>(blocks.size() - 1))
+                .first;
     blocks.back() = levels_.back().n;
     // The aggregation and the Galerkin sums read the double-precision values
     // (a coarse row sums entries that nearly cancel); each level keeps them in

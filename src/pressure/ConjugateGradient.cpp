@@ -82,8 +82,10 @@ SolverPerformance ConjugateGradient::solve(const SparseMatrix& Ain, const Scalar
     }
     const SparseMatrix& A = *Aptr;
     const double setupStart = omp_get_wtime();
-    const bool built = findDiagonal(A, perf.message) && preconditioner_->build(A, diagonal_, perf.message);
+    const bool built =
+        findDiagonal(A, perf.message) && preconditioner_->build(A, diagonal_, perf.message);
     perf.setupTime = omp_get_wtime() - setupStart;
+    perf.solverName = preconditioner_->name() + "PCG"; // auto's choice for this matrix
     if (!built)
     {
         perf.initialResidual = normalisedResidual(A, bField, xField);

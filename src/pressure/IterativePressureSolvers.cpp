@@ -136,7 +136,7 @@ std::unique_ptr<PressureSolver> PressureSolver::New(const PressureSolverControls
                          "' does not go with it; " + c.solver + " takes (" + names + ")");
     }
     if (c.solver == "PCG")
-        return std::make_unique<ConjugateGradient>(c, Preconditioner::New(pre));
+        return std::make_unique<ConjugateGradient>(c, Preconditioner::New(pre, c.multigridAbove));
     if (c.solver == "EigenPCG")
     {
         if (pre == "incompleteCholesky")

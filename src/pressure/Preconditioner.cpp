@@ -4,19 +4,24 @@
 #include "pressure/AggregationMultigridPreconditioner.hpp"
 #include "pressure/DiagonalPreconditioner.hpp"
 #include "pressure/IncompleteCholeskyPreconditioner.hpp"
+#include "pressure/SizeSelectedPreconditioner.hpp"
 
 namespace isph
 {
 
 const std::vector<std::string>& Preconditioner::names()
 {
-    static const std::vector<std::string> list{
-        "none", "diagonal", "DIC", "blockDIC", "IC0", "blockIC0", "MIC0", "blockMIC0", "AMG"};
+    static const std::vector<std::string> list{"none", "diagonal", "DIC",  "blockDIC",
+                                               "IC0",  "blockIC0", "MIC0", "blockMIC0",
+                                               "AMG",  "auto"};
     return list;
 }
 
-std::unique_ptr<Preconditioner> Preconditioner::New(const std::string& name)
+std::unique_ptr<Preconditioner> Preconditioner::New(const std::string& name,
+                                                    std::size_t multigridAbove)
 {
+    if (name == "auto")
+        return std::make_unique<SizeSelectedPreconditioner>(multigridAbove);
     using IC = IncompleteCholeskyPreconditioner;
     if (name == "none")
         return std::make_unique<IdentityPreconditioner>();

@@ -55,8 +55,12 @@ public:
     // The preconditioners PCG takes, for error messages and settings checks.
     static const std::vector<std::string>& names();
 
-    // none | diagonal | DIC | blockDIC | IC0 | blockIC0; FatalError otherwise.
-    static std::unique_ptr<Preconditioner> New(const std::string& name);
+    // none | diagonal | DIC | blockDIC | IC0 | blockIC0 | MIC0 | blockMIC0 |
+    // AMG | auto (blockMIC0 below multigridAbove unknowns, AMG from there on);
+    // FatalError otherwise.
+    static std::unique_ptr<Preconditioner>
+    New(const std::string& name,
+        std::size_t multigridAbove = PressureSolverControls().multigridAbove);
 };
 
 } // namespace isph

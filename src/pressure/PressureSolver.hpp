@@ -26,6 +26,9 @@ struct PressureSolverControls
     scalar tolerance = 1e-8;            // absolute bound on the normalised residual
     scalar relTol = 0;                  // bound relative to the initial residual
     int maxIter = 1000;
+    // preconditioner auto: AMG from this many unknowns on, blockMIC0 below
+    // (the crossover measured in benchmark/measurements.md).
+    std::size_t multigridAbove = 8000;
 };
 
 struct SolverPerformance

@@ -41,8 +41,24 @@ PressureSolverControls readPressureSolverControls(const Dictionary& p)
     c.maxIter = p.getOrDefault<int>("maxIter", 1000);
     if (!(c.tolerance > 0) || c.relTol < 0 || c.maxIter < 1)
         throw FatalError(p.name() + ": expected tolerance > 0, relTol >= 0 and maxIter >= 1");
-    rejectUnknownCoefficients(p, "the pressure solver",
-                              {"solver", "preconditioner", "tolerance", "relTol", "maxIter"});
+    if (p.found("multigridAbove"))
+    {
+        if (c.preconditioner != "auto")
+            throw FatalError(p.location("multigridAbove") +
+                             ": keyword 'multigridAbove' goes with preconditioner auto only "
+                             "(this entry has preconditioner " +
+                             c.preconditioner + ")");
+        const long above = p.get<long>("multigridAbove");
+        if (above < 0 || above > 1000000000L)
+            throw FatalError(p.location("multigridAbove") +
+                             ": keyword 'multigridAbove': expected a whole number of unknowns "
+                             "from 0 to 1e9, found " +
+                             std::to_string(above));
+        c.multigridAbove = static_cast<std::size_t>(above);
+    }
+    rejectUnknownCoefficients(
+        p, "the pressure solver",
+        {"solver", "preconditioner", "tolerance", "relTol", "maxIter", "multigridAbove"});
     return c;
 }
 

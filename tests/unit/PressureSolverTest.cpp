@@ -100,18 +100,27 @@ ScalarField cholmodSolution(const SparseMatrix& A, const ScalarField& b)
 }
 
 const std::vector<std::pair<std::string, std::string>> allSolvers{
-    {"PCG", "none"},          {"PCG", "diagonal"},
-    {"PCG", "DIC"},           {"PCG", "blockDIC"},
-    {"PCG", "IC0"},           {"PCG", "blockIC0"},
-    {"PCG", "MIC0"},          {"PCG", "blockMIC0"},
-    {"PCG", "AMG"},           {"EigenPCG", "none"},
-    {"EigenPCG", "diagonal"}, {"EigenPCG", "incompleteCholesky"},
-    {"PBiCGStab", "none"},    {"PBiCGStab", "diagonal"},
-    {"PBiCGStab", "DILU"},    {"CHOLMOD", "none"},
+    {"PCG", "none"},
+    {"PCG", "diagonal"},
+    {"PCG", "DIC"},
+    {"PCG", "blockDIC"},
+    {"PCG", "IC0"},
+    {"PCG", "blockIC0"},
+    {"PCG", "MIC0"},
+    {"PCG", "blockMIC0"},
+    {"PCG", "AMG"},
+    {"PCG", "auto"},
+    {"EigenPCG", "none"},
+    {"EigenPCG", "diagonal"},
+    {"EigenPCG", "incompleteCholesky"},
+    {"PBiCGStab", "none"},
+    {"PBiCGStab", "diagonal"},
+    {"PBiCGStab", "DILU"},
+    {"CHOLMOD", "none"},
     {"UMFPACK", "none"}};
 
 const std::vector<std::string> ourPreconditioners{
-    "none", "diagonal", "DIC", "blockDIC", "IC0", "blockIC0", "MIC0", "blockMIC0", "AMG"};
+    "none", "diagonal", "DIC", "blockDIC", "IC0", "blockIC0", "MIC0", "blockMIC0", "AMG", "auto"};
 
 // Solves with every solver from x0 and compares with CHOLMOD's solution.
 void expectAllAgree(const SparseMatrix& A, const ScalarField& b, const ScalarField& x0,
@@ -135,7 +144,9 @@ void expectAllAgree(const SparseMatrix& A, const ScalarField& b, const ScalarFie
         if (solver == "PCG")
         {
             EXPECT_GT(perf.iterations, 0) << what;
-            EXPECT_EQ(perf.solverName, (preconditioner == "none" ? "" : preconditioner) + "PCG");
+            if (preconditioner != "auto") // auto names the one it chose (below)
+                EXPECT_EQ(perf.solverName,
+                          (preconditioner == "none" ? "" : preconditioner) + "PCG");
         }
     }
 }
@@ -385,6 +396,33 @@ TEST(PressureSolvers, SingularMatricesAreReported)
     ScalarField x = ScalarField::Zero(ones.size());
     const SolverPerformance perf = PressureSolver::New(c)->solve(zeroRow, ones, x);
     EXPECT_NE(perf.message.find("row 12"), std::string::npos) << perf.message;
+}
+
+// auto: blockMIC0 below multigridAbove unknowns, AMG from there on, each
+// matrix on its own; the log names the one used.
+TEST(PressureSolvers, AutoChoosesByTheNumberOfUnknowns)
+{
+    const SparseMatrix A = poisson2D(30); // 900 unknowns
+    const ScalarField b = ScalarField::Ones(A.rows());
+    for (const auto& [above, expected] :
+         {std::pair<std::size_t, std::string>{901, "blockMIC0PCG"}, {900, "AMGPCG"}})
+    {
+        PressureSolverControls c;
+        c.preconditioner = "auto";
+        c.multigridAbove = above;
+        c.tolerance = 1e-10;
+        ScalarField x = ScalarField::Zero(A.rows());
+        const auto solver = PressureSolver::New(c);
+        const SolverPerformance perf = solver->solve(A, b, x);
+        EXPECT_TRUE(perf.converged) << above;
+        EXPECT_EQ(perf.solverName, expected) << above;
+        EXPECT_LE(normalisedResidual(A, b, x), 1.01e-10) << above;
+        // A smaller matrix with the same solver takes the other one.
+        const SparseMatrix small = poisson2D(10);
+        ScalarField y = ScalarField::Zero(small.rows());
+        EXPECT_EQ(solver->solve(small, ScalarField::Ones(small.rows()), y).solverName,
+                  "blockMIC0PCG");
+    }
 }
 
 TEST(PressureSolvers, UnknownPreconditionerIsAFatalError)

@@ -260,3 +260,32 @@ TEST(PressureSolverControls, PairingErrorsNameTheLineAndWhatTheSolverTakes)
             << e.what();
     }
 }
+
+// preconditioner auto takes multigridAbove; no other preconditioner does.
+TEST(PressureSolverControls, MultigridAboveGoesWithAutoOnly)
+{
+    const auto p = [](const std::string& text)
+    { return Dictionary::readString("p\n{\n" + text + "\n}\n", "system/sphSolution"); };
+    EXPECT_EQ(readPressureSolverControls(
+                  p("solver PCG;\npreconditioner auto;\nmultigridAbove 5000;").subDict("p"))
+                  .multigridAbove,
+              5000u);
+    EXPECT_EQ(readPressureSolverControls(p("solver PCG;\npreconditioner auto;").subDict("p"))
+                  .multigridAbove,
+              PressureSolverControls().multigridAbove);
+    for (const std::string& bad : {std::string("preconditioner AMG;\nmultigridAbove 5000;"),
+                                   std::string("preconditioner auto;\nmultigridAbove -1;")})
+    {
+        try
+        {
+            readPressureSolverControls(p("solver PCG;\n" + bad).subDict("p"));
+            FAIL() << "no error for " << bad;
+        }
+        catch (const FatalError& e)
+        {
+            const std::string m = e.what();
+            EXPECT_NE(m.find("system/sphSolution:5"), std::string::npos) << m;
+            EXPECT_NE(m.find("multigridAbove"), std::string::npos) << m;
+        }
+    }
+}

@@ -52,11 +52,17 @@ struct WallSpec
         box       // a solid block: the fluid is outside it
     };
     GeometrySource source;
+    std::string name; // the keyword in walls { ... }, e.g. "tank"
     Shape shape = Shape::polyline;
     PointChain points;                      // polyline
     SolidSide solidSide = SolidSide::right; // polyline: right = fluid on the left
     Point2 min = Point2::Zero();            // box
     Point2 max = Point2::Zero();
+    // polyline, optional: a name for each edge (points[i] to points[i + 1]),
+    // by which a function object (forces) picks a part of the wall.  The
+    // particles do not depend on it.  Empty when not given.
+    std::vector<std::string> edgeNames;
+    std::string edgeNamesOrigin; // "file:line" of 'edgeNames'
 };
 
 // A solitary wave on still water as the initial condition (SolitaryWave.hpp).

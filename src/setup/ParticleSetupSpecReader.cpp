@@ -6,6 +6,7 @@
 #include <cmath>
 #include <ostream>
 #include <sstream>
+#include <utility>
 
 namespace isph
 {
@@ -121,10 +122,63 @@ FluidRegion readFluidRegion(const Dictionary& fluid, const std::string& name,
     return region;
 }
 
+// A polyline's edgeNames: one word per edge, no two alike.
+std::vector<std::string> readEdgeNames(const Dictionary& dict, const WallSpec& wall)
+{
+    const std::string where =
+        dict.location("edgeNames") + ": keyword 'edgeNames' of " + wall.source.name;
+    const std::vector<std::string> names = dict.get<std::vector<std::string>>("edgeNames");
+    const std::size_t edges = wall.points.empty() ? 0 : wall.points.size() - 1;
+    if (names.size() != edges)
+    {
+        throw FatalError(where + ": expected one name for each of its " + std::to_string(edges) +
+                         " edges (points 0-1, 1-2, ...), found " + std::to_string(names.size()));
+    }
+    for (std::size_t i = 0; i < names.size(); ++i)
+    {
+        for (std::size_t j = 0; j < i; ++j)
+        {
+            if (names[i] == names[j])
+            {
+                throw FatalError(where + ": the name '" + names[i] + "' is given to edges " +
+                                 std::to_string(j) + " and " + std::to_string(i));
+            }
+        }
+    }
+    return names;
+}
+
+// A name may stand for one wall or one edge only (forces picks walls by it).
+void checkWallNamesUnique(const std::vector<WallSpec>& walls)
+{
+    std::vector<std::pair<std::string, std::string>> seen; // name, what it names
+    const auto add = [&](const std::string& name, const std::string& what)
+    {
+        for (const auto& [other, otherWhat] : seen)
+        {
+            if (other == name)
+            {
+                throw FatalError(what + ": the name '" + name + "' is already " + otherWhat);
+            }
+        }
+        seen.emplace_back(name, what);
+    };
+    for (const WallSpec& w : walls)
+    {
+        add(w.name, w.source.describe());
+        for (std::size_t e = 0; e < w.edgeNames.size(); ++e)
+        {
+            add(w.edgeNames[e],
+                w.edgeNamesOrigin + ": edge " + std::to_string(e) + " of " + w.source.name);
+        }
+    }
+}
+
 WallSpec readWall(const Dictionary& walls, const std::string& name, std::ostream* warnings)
 {
     WallSpec wall;
     wall.source = {"wall '" + name + "'", walls.location(name)};
+    wall.name = name;
     withinRegion(wall.source,
                  [&]
                  {
@@ -142,9 +196,15 @@ WallSpec readWall(const Dictionary& walls, const std::string& name, std::ostream
                          const std::string fluidSide =
                              dict.getWordOrDefault("fluidSide", {"left", "right"}, "left");
                          wall.solidSide = fluidSide == "left" ? SolidSide::right : SolidSide::left;
+                         if (dict.found("edgeNames"))
+                         {
+                             wall.edgeNames = readEdgeNames(dict, wall);
+                             wall.edgeNamesOrigin = dict.location("edgeNames");
+                         }
                          if (warnings)
                          {
-                             dict.warnUnknownKeywords({"type", "points", "fluidSide"}, *warnings);
+                             dict.warnUnknownKeywords({"type", "points", "fluidSide", "edgeNames"},
+                                                      *warnings);
                          }
                      }
                      else
@@ -288,6 +348,7 @@ ParticleSetupSpec readParticleSetupSpec(const Dictionary& setupDict, const Dicti
         {
             spec.walls.push_back(readWall(walls, name, warnings));
         }
+        checkWallNamesUnique(spec.walls);
     }
 
     spec.density = physicalProperties.get<double>("rho");

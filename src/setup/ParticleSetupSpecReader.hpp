@@ -17,6 +17,9 @@
 //           points on a wall's solid side instead of stopping
 //   walls { <name> { type polyline; points (...); fluidSide left; }  // or right
 //           <name> { type box; min (..); max (..); } }           // a solid block
+//           a polyline may add edgeNames (a b ...); one word per edge: the
+//           names function objects (forces) use for parts of the wall; every
+//           wall and edge name must differ from the others
 //   initialCondition { type solitaryWave; depth d; height H; crest x0;
 //                      stillWaterLevel 0; }   optional (SolitaryWave.hpp)
 // system/sphSchemes: smoothingLengthRatio (h/dx).

@@ -1,0 +1,169 @@
+#include "postProcessing/WallForces.hpp"
+
+#include "core/FatalError.hpp"
+#include "particles/ParticleSet.hpp"
+
+#include <omp.h>
+
+#include <array>
+#include <cmath>
+
+namespace isph
+{
+
+WallForceSampler::WallForceSampler(const ParticleSet& p, const std::vector<WallForceWeight>& weight,
+                                   const SmoothingKernel& kernel)
+    : kernel_(kernel)
+{
+    if (weight.size() != p.size())
+        throw FatalError("WallForceSampler: " + std::to_string(weight.size()) + " weights for " +
+                         std::to_string(p.size()) + " particles");
+    for (std::size_t i = 0; i < p.size(); ++i)
+    {
+        if (isFluid(p.type[i]))
+            continue;
+        slotOfId_.emplace(p.id[i], position_.size());
+        position_.push_back(p.position[i]);
+        std::size_t share = 0;
+        if (weight[i] == WallForceWeight::Identity())
+            share = 1;
+        else if (weight[i] != WallForceWeight::Zero())
+        {
+            share = shared_.size() + 2;
+            shared_.push_back(weight[i]);
+        }
+        share_.push_back(share);
+        selectedCount_ += share != 0;
+    }
+    if (position_.empty())
+        return;
+    grid_.fit(position_, kernel_.radius());
+    grid_.sortByCell(position_, order_, cellStart_);
+}
+
+std::vector<WallForceWeight> WallForceSampler::weights(const std::vector<std::uint8_t>& selected)
+{
+    std::vector<WallForceWeight> w(selected.size(), WallForceWeight::Zero());
+    for (std::size_t i = 0; i < selected.size(); ++i)
+        if (selected[i])
+            w[i].setIdentity();
+    return w;
+}
+
+WallForce WallForceSampler::sample(const ParticleSet& p, const WallForceTerms& terms) const
+{
+    WallForce out;
+    if (selectedCount_ == 0)
+        return out;
+    // The solid particles' present pressure and density, by slot.
+    const std::size_t slots = position_.size();
+    std::vector<scalar> pOverRho2(slots, 0), density(slots, 1);
+    for (std::size_t i = 0; i < p.size(); ++i)
+    {
+        if (isFluid(p.type[i]))
+            continue;
+        const auto found = slotOfId_.find(p.id[i]);
+        if (found == slotOfId_.end())
+            continue;
+        density[found->second] = p.density[i];
+        pOverRho2[found->second] = p.pressure[i] / (p.density[i] * p.density[i]);
+    }
+
+    const scalar m = terms.mass;
+    const scalar r2max = kernel_.radius() * kernel_.radius();
+    const bool noSlip = terms.wall == WallViscousTerm::noSlip && terms.nu > 0;
+    const bool friction = terms.wall == WallViscousTerm::friction && terms.frictionCoefficient > 0;
+    // ViscousAcceleration's 4 m nu / (rho_a + rho_s), times the fluid particle's mass.
+    const scalar viscousFactor = m * 4 * m * terms.nu;
+    const scalar reach2 = 1.25 * 1.25 * terms.spacing * terms.spacing;
+    const scalar frictionFactor =
+        friction ? m * terms.frictionCoefficient / (2 * terms.spacing) : 0.0;
+
+    // Per-thread sums, added in thread order: the same numbers for the same
+    // thread count, and no atomics in the particle loop.
+    // The shared particles' forces are kept apart, to be weighted at the end.
+    const int threads = omp_get_max_threads();
+    const std::size_t shares = shared_.size();
+    std::vector<WallForce> partial(static_cast<std::size_t>(threads) * (1 + shares));
+    const std::size_t n = p.size();
+#pragma omp parallel num_threads(threads)
+    {
+        WallForce* const sums =
+            partial.data() + static_cast<std::size_t>(omp_get_thread_num()) * (1 + shares);
+#pragma omp for schedule(static)
+        for (std::size_t a = 0; a < n; ++a)
+        {
+            if (!isFluid(p.type[a]))
+                continue;
+            const Vector& ra = p.position[a];
+            const scalar pa = p.pressure[a] / (p.density[a] * p.density[a]);
+            scalar nearest2 = reach2;
+            std::size_t nearest = slots;
+            Vector normal = Vector::Zero();
+            const std::array<long, dim> c = grid_.cellCoordinates(ra);
+            // The 3^dim cells around the particle's.
+            std::array<long, dim> k{};
+            for (int d = 0; d < dim; ++d)
+                k[d] = -1;
+            while (true)
+            {
+                std::array<long, dim> cell{};
+                for (int d = 0; d < dim; ++d)
+                    cell[d] = c[d] + k[d];
+                if (grid_.inside(cell))
+                {
+                    const std::size_t index = grid_.linearIndex(cell);
+                    for (std::size_t q = cellStart_[index]; q < cellStart_[index + 1]; ++q)
+                    {
+                        const std::size_t s = order_[q];
+                        const Vector ras = ra - position_[s];
+                        const scalar r2 = ras.squaredNorm();
+                        if (r2 >= r2max || r2 == 0)
+                            continue;
+                        if (friction && r2 < nearest2)
+                        {
+                            nearest2 = r2;
+                            nearest = s;
+                            normal = ras / std::sqrt(r2);
+                        }
+                        if (share_[s] == 0)
+                            continue;
+                        WallForce& sum = sums[share_[s] - 1];
+                        const scalar r = std::sqrt(r2);
+                        const scalar dWdr = kernel_.dWdr(r);
+                        sum.pressure += (m * m * (pa + pOverRho2[s]) * dWdr / r) * ras;
+                        if (noSlip)
+                            sum.viscous -= (viscousFactor * dWdr * r /
+                                            ((p.density[a] + density[s]) * (r2 + terms.eta2))) *
+                                           p.velocity[a];
+                    }
+                }
+                int d = 0;
+                while (d < dim && k[d] == 1)
+                    k[d++] = -1;
+                if (d == dim)
+                    break;
+                ++k[d];
+            }
+            if (friction && nearest < slots && share_[nearest] != 0)
+            {
+                const Vector ut = p.velocity[a] - p.velocity[a].dot(normal) * normal;
+                sums[share_[nearest] - 1].viscous += frictionFactor * ut.norm() * ut;
+            }
+        }
+    }
+    for (int t = 0; t < threads; ++t)
+    {
+        const WallForce* const sums = partial.data() + static_cast<std::size_t>(t) * (1 + shares);
+        out.pressure += sums[0].pressure;
+        out.viscous += sums[0].viscous;
+        for (std::size_t k = 0; k < shares; ++k)
+        {
+            out.pressure += shared_[k] * sums[1 + k].pressure;
+            out.viscous += shared_[k] * sums[1 + k].viscous;
+        }
+    }
+    return out;
+}
+
+} // namespace isph

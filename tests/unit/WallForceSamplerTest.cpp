@@ -1,0 +1,179 @@
+// The wall-force sampler (postProcessing/WallForces): against the solver's
+// own operators (pressure gradient, viscous term, friction law), in any
+// dimension; the same on one and two threads; a selection's parts add up.
+#include "dynamics/PressureGradient.hpp"
+#include "dynamics/SphModel.hpp"
+#include "dynamics/ViscousAcceleration.hpp"
+#include "neighbourhood/NeighbourList.hpp"
+#include "particles/ParticleSet.hpp"
+#include "postProcessing/WallForces.hpp"
+
+#include <gtest/gtest.h>
+
+#include <omp.h>
+
+#include <array>
+#include <random>
+
+using namespace isph;
+
+namespace
+{
+SphModel wendlandModel(scalar dx)
+{
+    SphModel m;
+    m.spacing = dx;
+    m.rho0 = 1000;
+    m.kernel = SmoothingKernel(SmoothingKernel::Type::wendlandC2, 1.5 * dx);
+    m.mass = latticeParticleMass(m.kernel, dx, m.rho0);
+    return m;
+}
+
+// A lattice block of fluid, n[0] x n[1] (x n[2]) particles of spacing dx
+// from the origin, on a floor (y < 0) and against a left wall (x < 0), each
+// `layers` deep and reaching `layers` past the fluid elsewhere; the layer
+// next to the fluid is wall, the rest dummy.  Any dimension.
+ParticleSet tankBlock(scalar dx, const std::array<int, 3>& n, int layers, const SphModel& m)
+{
+    ParticleSet p;
+    p.spacing = dx;
+    std::array<int, 3> lo{-layers, -layers, 0}, hi{n[0] + layers, n[1] + layers, 1};
+    if (dim == 3)
+    {
+        lo[2] = -layers;
+        hi[2] = n[2] + layers;
+    }
+    label id = 0;
+    for (int k = lo[2]; k < hi[2]; ++k)
+        for (int j = lo[1]; j < hi[1]; ++j)
+            for (int i = lo[0]; i < hi[0]; ++i)
+            {
+                const bool fluid =
+                    i >= 0 && j >= 0 && i < n[0] && j < n[1] && (dim == 2 || (k >= 0 && k < n[2]));
+                const bool solid = (i < 0 || j < 0) && j < n[1];
+                if (!fluid && !solid)
+                    continue;
+                Vector r = Vector::Zero();
+                r[0] = (i + 0.5) * dx;
+                r[1] = (j + 0.5) * dx;
+                if (dim == 3)
+                    r[dim - 1] = (k + 0.5) * dx;
+                const bool wall = solid && (i == -1 || j == -1);
+                p.add(r,
+                      fluid  ? ParticleType::fluid
+                      : wall ? ParticleType::wall
+                             : ParticleType::dummy,
+                      id++, Vector::Zero(), 0, m.rho0);
+            }
+    return p;
+}
+
+std::vector<std::uint8_t> allSolids(const ParticleSet& p)
+{
+    std::vector<std::uint8_t> s(p.size());
+    for (std::size_t i = 0; i < p.size(); ++i)
+        s[i] = !isFluid(p.type[i]);
+    return s;
+}
+
+scalar relativeDifference(const Vector& a, const Vector& b)
+{
+    return (a - b).norm() / std::max(b.norm(), 1e-300);
+}
+} // namespace
+
+// Summed over every solid particle, the force the walls receive is what the
+// fluid receives from them with the opposite sign; the fluid-fluid pairs of
+// the solver's operators cancel, so the sum over the fluid of m times the
+// solver's grad(P)/rho, viscous acceleration and friction acceleration is
+// minus the sampled force, for any pressure, density and velocity, and
+// after the solver has reordered the particles.  Exact to round-off.
+TEST(WallForceSampler, IsMinusWhatTheSolversOperatorsGiveTheFluid)
+{
+    const scalar dx = 0.02;
+    const SphModel m = wendlandModel(dx);
+    ParticleSet p = tankBlock(dx, {12, 9, 5}, 3, m);
+    std::mt19937 random(7);
+    std::uniform_real_distribution<scalar> unit(-1, 1);
+    for (std::size_t i = 0; i < p.size(); ++i)
+    {
+        p.pressure[i] = 5000 + 3000 * unit(random);
+        p.density[i] = m.rho0 * (1 + 0.02 * unit(random));
+        if (isFluid(p.type[i]))
+            for (int d = 0; d < dim; ++d)
+            {
+                p.velocity[i][d] = unit(random);
+                p.position[i][d] += 0.2 * dx * unit(random);
+            }
+    }
+    const WallForceSampler sampler(p, WallForceSampler::weights(allSolids(p)), m.kernel);
+    NeighbourList nl;
+    nl.build(p, 1.1 * m.kernel.radius()); // reorders p by cell
+    const scalar nu = 1e-3;
+
+    std::vector<Vector> grad, viscous(p.size(), Vector::Zero()), friction(p.size(), Vector::Zero());
+    computePressureGradient(p, nl, m, grad);
+    addViscousAcceleration(p, nl, m, nu, viscous, WallShear::noSlip);
+    addWallFriction(p, nl, m, 0.005, friction);
+    Vector fluidPressure = Vector::Zero(), fluidViscous = Vector::Zero(),
+           fluidFriction = Vector::Zero();
+    for (std::size_t a = 0; a < p.size(); ++a)
+    {
+        if (!isFluid(p.type[a]))
+            continue;
+        fluidPressure += m.mass * grad[a]; // grad(P)/rho: the force is -m grad(P)/rho
+        fluidViscous += m.mass * viscous[a];
+        fluidFriction += m.mass * friction[a];
+    }
+
+    WallForceTerms terms{m.mass, m.eta2(), nu, WallViscousTerm::noSlip, 0, dx};
+    const WallForce f = sampler.sample(p, terms);
+    EXPECT_GT(f.pressure.norm(), 1.0);
+    EXPECT_LT(relativeDifference(f.pressure, fluidPressure), 1e-10) << f.pressure.transpose();
+    EXPECT_LT(relativeDifference(f.viscous, -fluidViscous), 1e-10) << f.viscous.transpose();
+
+    terms.wall = WallViscousTerm::friction;
+    terms.frictionCoefficient = 0.005;
+    const WallForce withFriction = sampler.sample(p, terms);
+    EXPECT_LT(relativeDifference(withFriction.viscous, -fluidFriction), 1e-10);
+    EXPECT_LT(relativeDifference(withFriction.pressure, f.pressure), 1e-14);
+
+    terms.wall = WallViscousTerm::slip;
+    EXPECT_EQ(sampler.sample(p, terms).viscous, Vector::Zero());
+    terms.wall = WallViscousTerm::noSlip;
+    terms.nu = 0;
+    EXPECT_EQ(sampler.sample(p, terms).viscous, Vector::Zero());
+}
+
+TEST(WallForceSampler, TheSameOnOneAndTwoThreadsAndSplitsBySelection)
+{
+    const scalar dx = 0.02;
+    const SphModel m = wendlandModel(dx);
+    ParticleSet p = tankBlock(dx, {10, 8, 4}, 3, m);
+    for (std::size_t i = 0; i < p.size(); ++i)
+        p.pressure[i] = 1000 + 500 * p.position[i][1];
+    std::vector<std::uint8_t> left(p.size()), floor(p.size());
+    for (std::size_t i = 0; i < p.size(); ++i)
+    {
+        left[i] = !isFluid(p.type[i]) && p.position[i][0] < 0 && p.position[i][1] > 0;
+        floor[i] = !isFluid(p.type[i]) && !left[i];
+    }
+    const WallForceTerms terms{m.mass, m.eta2(), 0, WallViscousTerm::noSlip, 0, dx};
+    omp_set_num_threads(1);
+    const Vector one = WallForceSampler(p, WallForceSampler::weights(allSolids(p)), m.kernel)
+                           .sample(p, terms)
+                           .pressure;
+    omp_set_num_threads(2);
+    const Vector two = WallForceSampler(p, WallForceSampler::weights(allSolids(p)), m.kernel)
+                           .sample(p, terms)
+                           .pressure;
+    omp_set_num_threads(1);
+    EXPECT_LT(relativeDifference(one, two), 1e-12);
+    const Vector l =
+        WallForceSampler(p, WallForceSampler::weights(left), m.kernel).sample(p, terms).pressure;
+    const Vector f =
+        WallForceSampler(p, WallForceSampler::weights(floor), m.kernel).sample(p, terms).pressure;
+    EXPECT_LT(relativeDifference(l + f, one), 1e-12);
+    EXPECT_LT(l[0], 0); // the fluid pushes the left wall to -x
+    EXPECT_LT(f[1], 0); // and the floor down
+}

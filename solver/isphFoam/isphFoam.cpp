@@ -115,6 +115,8 @@ int main(int argc, char* argv[])
                 {},      wallBehindTest(caseDir)};
             if (settings.domain)
                 context.domain = std::make_pair(settings.domain->min, settings.domain->max);
+            context.viscosity = settings.viscosity;
+            context.wallShear = {settings.schemes.wallShear, settings.schemes.wallFriction};
             const auto functions =
                 readFunctionObjects(Dictionary::readFile(caseDir / "system/controlDict"), context);
             for (const auto& f : functions)

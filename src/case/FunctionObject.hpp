@@ -7,7 +7,10 @@
 // asks to be done at the start and after every time step, each entry a
 // model chosen by `type` (an unknown type lists the valid ones).  They see
 // the particles, never change them, and write under postProcessing/<name>/.
+// The types: probes (case/Probes.hpp), forces (case/Forces.hpp).
 #include "core/Types.hpp"
+#include "dynamics/Viscosity.hpp"
+#include "dynamics/ViscousAcceleration.hpp"
 
 #include <filesystem>
 #include <functional>
@@ -36,6 +39,10 @@ struct FunctionObjectContext
     // The wall a point lies behind (on its solid side), with where it is
     // defined, or "" when the point is on the fluid side of every wall.
     std::function<std::string(const Vector&)> wallBehind;
+    // The viscous term as the solver has it (forces' viscous part): nu(t)
+    // and the walls' part in it (sphSchemes wallShear).
+    Viscosity viscosity{};
+    WallShearModel wallShear{};
 };
 
 class FunctionObject
@@ -51,6 +58,11 @@ public:
 // system/particleSetupDict, as "wall 'tank' (system/particleSetupDict:91)";
 // an empty function when the case has no such file.
 std::function<std::string(const Vector&)> wallBehindTest(const std::filesystem::path& caseDir);
+
+// The lines of an existing output file up to (not including) the first row
+// at or after startTime, header included: a run started again from a time
+// replaces the rows from it on.  "" when the file does not exist.
+std::string keptRowsBefore(const std::filesystem::path& file, double startTime);
 
 // The function objects of `controlDict` (none when it has no `functions`).
 std::vector<std::unique_ptr<FunctionObject>> readFunctionObjects(const Dictionary& controlDict,

@@ -2,7 +2,7 @@
 # only the named settings, runs particleSetup and isphFoam (and a utility,
 # Allclean) as a user would, and checks what they wrote.  One thread each, since ctest runs two at once
 # on CI's two cores.
-add_executable(caseTests CaseRunner.cpp SolverCaseTest.cpp HydrostaticTankTest.cpp
+add_executable(caseTests CaseRunner.cpp SolverCaseTest.cpp HydrostaticTankTest.cpp WallForceCaseTest.cpp
   SchemeRegressionTest.cpp RunManagementCaseTest.cpp)
 target_link_libraries(caseTests PRIVATE isph GTest::gtest GTest::gtest_main)
 target_compile_definitions(caseTests PRIVATE

@@ -22,8 +22,11 @@
 // patch behind a corner, past the end of both edges, completes the support
 // of both: each edge takes the part of the patch's force along its own
 // normal (at a right angle, the bed the vertical part and the side wall the
-// horizontal one), so that each wall receives what the half-space behind
-// its line would give it; with both edges named the patch counts once.  In
+// horizontal one), so that each wall's normal force is what the half-space
+// behind its line gives it; with both edges named the patch counts once.  The
+// pairs near a corner leave a force along a wall of the order of
+// rho g (2h)^2 per unit width at a hydrostatic pressure (the edges' forces
+// must add up to the wall's, so one of them takes it).  In
 // 3D the walls are those of the (x, y) section, extruded in z.  A name
 // the case does not have is a FatalError with file:line and the case's
 // walls.  Restarts and runs started again behave as the probes' files

@@ -3,6 +3,7 @@
 // edges it picks, and its errors for walls the case does not have; the
 // edgeNames of particleSetupDict.  The sampler: WallForceSamplerTest.cpp.
 #include "case/Forces.hpp"
+#include "LatticeTank.hpp"
 #include "TestDirectory.hpp"
 #include "TwoDimensionalScene.hpp"
 #include "case/FunctionObject.hpp"
@@ -20,20 +21,11 @@
 #include <sstream>
 
 using namespace isph;
+using isph::test::wendlandModel;
 namespace fs = std::filesystem;
 
 namespace
 {
-SphModel wendlandModel(scalar dx)
-{
-    SphModel m;
-    m.spacing = dx;
-    m.rho0 = 1000;
-    m.kernel = SmoothingKernel(SmoothingKernel::Type::wendlandC2, 1.5 * dx);
-    m.mass = latticeParticleMass(m.kernel, dx, m.rho0);
-    return m;
-}
-
 // A case folder with the dictionaries the forces function object reads:
 // the tank of tutorials/hydrostaticTank (water 1 x 0.5 m, walls 1 m high)
 // at dx, its polyline's edges named, Wendland C2 with h = 1.5 dx.
@@ -322,4 +314,60 @@ TEST(Forces, EdgeNamesAreCheckedWhereTheyAreRead)
     EXPECT_EQ(errorOfSetup("  tank { type polyline; points ((0 1) (0 0) (1 0)); "
                            "edgeNames (side bed); }\n"),
               "");
+}
+
+// In any dimension (in 3D the walls of particleSetupDict's (x, y) section
+// extruded in z): the lattice block against a left wall and on a floor,
+// named as one polyline with two edges, at the exact hydrostatic pressure.
+// The two edges' forces add up to the wall's (to the file's 8 digits), the
+// corner patch shared by their normals, and each edge's normal force is
+// that of the half-space behind its line.  Along the floor the pairs near
+// the corner leave a force of the order of rho g (2h)^2 per unit width
+// (the floor's share of the corner, the patch's horizontal part having gone
+// to the side wall), whatever the depth: measured 34 N/m against the side
+// wall's 496 N/m and a bound of 141 N/m in 2D (8 rows of water), 5.3 N
+// against 80 N and 23 N in 3D.  The side wall's vertical force is 0.
+TEST(Forces, PicksWallsAndEdgesInAnyDimension)
+{
+    isph::test::TestDirectory dir;
+    const scalar dx = 0.04, rho = 1000, g = 9.81;
+    const std::array<int, 3> n{10, 8, 4};
+    const scalar H = n[1] * dx, W = (n[0] + 3) * dx;
+    std::ostringstream setup;
+    setup << "spacing " << dx << ";\ndomain { min (-1 -1 0); max (2 2 0); }\n"
+          << "fluid { water { type box; min (0 0 0); max (" << n[0] * dx << " " << H << " 0); } }\n"
+          << "walls { tank { type polyline; points ((0 " << H << ") (0 0) (" << W
+          << " 0)); edgeNames (side floor); } }\n";
+    dir.write("system/particleSetupDict", setup.str());
+    dir.write("system/sphSchemes", "kernel { type wendlandC2; smoothingLengthRatio 1.5; }\n");
+    dir.write("constant/physicalProperties", "rho 1000;\n");
+    dir.write("constant/g", "value (0 -9.81 0);\n");
+    const SphModel m = wendlandModel(dx);
+    ParticleSet p = isph::test::tankBlock(dx, n, 3, m);
+    for (std::size_t i = 0; i < p.size(); ++i)
+        p.pressure[i] = std::max(0.0, rho * g * (H - p.position[i][1]));
+    const FunctionObjectContext c{dir.path(), m, p, 0, "0", {}, {}};
+    auto f = forces(forcesEntry("side", "(side)") + forcesEntry("floor", "(floor)") +
+                        forcesEntry("tank", "(tank)") + forcesEntry("both", "(side floor)"),
+                    c);
+    for (auto& fo : f)
+        fo->execute(0, p);
+    const auto side = forceRows(dir.path(), "side")[0], floor = forceRows(dir.path(), "floor")[0],
+               tank = forceRows(dir.path(), "tank")[0], both = forceRows(dir.path(), "both")[0];
+    ASSERT_EQ(side.size(), 1u + 3 * dim);
+    for (int col = 1; col <= dim; ++col)
+    {
+        EXPECT_NEAR(tank[col], side[col] + floor[col], 1e-7 * std::abs(floor[2]));
+        EXPECT_EQ(both[col], tank[col]);
+    }
+    EXPECT_LT(side[1], 0);
+    EXPECT_LT(floor[2], 0);
+    // The tangential parts: a pressure that varies along a wall within the
+    // kernel's support gives the pair sum a tangential part, of the order of
+    // rho g (2h)^2 per unit width whatever the depth (near the corner and
+    // the surface); the normal parts grow as rho g H^2.
+    const double width = dim == 2 ? 1.0 : n[2] * dx;
+    const double tangentialScale = rho * g * std::pow(m.kernel.radius(), 2) * width;
+    EXPECT_LT(std::abs(side[2]), tangentialScale) << side[2] << " against " << side[1];
+    EXPECT_LT(std::abs(floor[1]), tangentialScale) << floor[1] << " against " << floor[2];
 }

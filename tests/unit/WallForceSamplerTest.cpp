@@ -1,6 +1,7 @@
 // The wall-force sampler (postProcessing/WallForces): against the solver's
 // own operators (pressure gradient, viscous term, friction law), in any
 // dimension; the same on one and two threads; a selection's parts add up.
+#include "LatticeTank.hpp"
 #include "dynamics/PressureGradient.hpp"
 #include "dynamics/SphModel.hpp"
 #include "dynamics/ViscousAcceleration.hpp"
@@ -16,58 +17,11 @@
 #include <random>
 
 using namespace isph;
+using isph::test::tankBlock;
+using isph::test::wendlandModel;
 
 namespace
 {
-SphModel wendlandModel(scalar dx)
-{
-    SphModel m;
-    m.spacing = dx;
-    m.rho0 = 1000;
-    m.kernel = SmoothingKernel(SmoothingKernel::Type::wendlandC2, 1.5 * dx);
-    m.mass = latticeParticleMass(m.kernel, dx, m.rho0);
-    return m;
-}
-
-// A lattice block of fluid, n[0] x n[1] (x n[2]) particles of spacing dx
-// from the origin, on a floor (y < 0) and against a left wall (x < 0), each
-// `layers` deep and reaching `layers` past the fluid elsewhere; the layer
-// next to the fluid is wall, the rest dummy.  Any dimension.
-ParticleSet tankBlock(scalar dx, const std::array<int, 3>& n, int layers, const SphModel& m)
-{
-    ParticleSet p;
-    p.spacing = dx;
-    std::array<int, 3> lo{-layers, -layers, 0}, hi{n[0] + layers, n[1] + layers, 1};
-    if (dim == 3)
-    {
-        lo[2] = -layers;
-        hi[2] = n[2] + layers;
-    }
-    label id = 0;
-    for (int k = lo[2]; k < hi[2]; ++k)
-        for (int j = lo[1]; j < hi[1]; ++j)
-            for (int i = lo[0]; i < hi[0]; ++i)
-            {
-                const bool fluid =
-                    i >= 0 && j >= 0 && i < n[0] && j < n[1] && (dim == 2 || (k >= 0 && k < n[2]));
-                const bool solid = (i < 0 || j < 0) && j < n[1];
-                if (!fluid && !solid)
-                    continue;
-                Vector r = Vector::Zero();
-                r[0] = (i + 0.5) * dx;
-                r[1] = (j + 0.5) * dx;
-                if (dim == 3)
-                    r[dim - 1] = (k + 0.5) * dx;
-                const bool wall = solid && (i == -1 || j == -1);
-                p.add(r,
-                      fluid  ? ParticleType::fluid
-                      : wall ? ParticleType::wall
-                             : ParticleType::dummy,
-                      id++, Vector::Zero(), 0, m.rho0);
-            }
-    return p;
-}
-
 std::vector<std::uint8_t> allSolids(const ParticleSet& p)
 {
     std::vector<std::uint8_t> s(p.size());

@@ -30,7 +30,7 @@ scalar maxDensityRate(const ParticleSet& p, const NeighbourList& nl, const SphMo
                 continue;
             const scalar r = std::sqrt(r2);
             const Vector ub = isFluid(p.type[b]) ? p.velocity[b] : Vector::Zero();
-            rate += model.mass * (p.velocity[a] - ub).dot(rab) * model.kernel.dWdr(r) / r;
+            rate += model.mass * (p.velocity[a] - ub).dot(rab) * model.kernel.gradientFactor(r);
         }
         worst = std::max(worst, std::abs(rate));
     }

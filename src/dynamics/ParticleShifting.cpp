@@ -20,6 +20,11 @@ scalar shiftParticles(ParticleSet& p, const NeighbourList& nl, const SphModel& m
     const scalar D = s.coefficient * model.kernel.h() * model.kernel.h();
     const scalar cap = s.maxShift * model.spacing;
     shift.assign(n, Vector::Zero());
+    // m / rho once a particle, not once a pair (a division each).
+    std::vector<scalar> volume(n);
+#pragma omp parallel for schedule(static)
+    for (std::size_t a = 0; a < n; ++a)
+        volume[a] = model.mass / p.density[a];
     scalar largest = 0;
 #pragma omp parallel for schedule(dynamic, 128) reduction(max : largest)
     for (std::size_t a = 0; a < n; ++a)
@@ -36,7 +41,7 @@ scalar shiftParticles(ParticleSet& p, const NeighbourList& nl, const SphModel& m
             if (r2 >= r2max || r2 == 0)
                 continue; // the square root only inside the support (the list holds a skin)
             const scalar r = std::sqrt(r2);
-            gradC += (model.mass / p.density[b] * model.kernel.dWdr(r) / r) * rab;
+            gradC += (volume[b] * model.kernel.gradientFactor(r)) * rab;
             if (isFluid(p.type[b]) && p.freeSurface[b])
                 nearSurface = true;
         }

@@ -15,13 +15,18 @@ void computePressureGradient(const ParticleSet& p, const NeighbourList& nl, cons
     const std::size_t n = p.size();
     const scalar r2max = model.kernel.radius() * model.kernel.radius();
     grad.resize(n);
+    // P / rho^2 once a particle, not once a pair (a division each).
+    std::vector<scalar> pOverRho2(n);
+#pragma omp parallel for schedule(static)
+    for (std::size_t a = 0; a < n; ++a)
+        pOverRho2[a] = p.pressure[a] / (p.density[a] * p.density[a]);
 #pragma omp parallel for schedule(dynamic, 128)
     for (std::size_t a = 0; a < n; ++a)
     {
         Vector sum = Vector::Zero();
         if (isFluid(p.type[a]))
         {
-            const scalar pa = p.pressure[a] / (p.density[a] * p.density[a]);
+            const scalar pa = pOverRho2[a];
             for (const std::int32_t* it = nl.begin(a); it != nl.end(a); ++it)
             {
                 const auto b = static_cast<std::size_t>(*it);
@@ -30,11 +35,10 @@ void computePressureGradient(const ParticleSet& p, const NeighbourList& nl, cons
                 if (r2 >= r2max || r2 == 0)
                     continue; // outside the support (the list holds a skin)
                 const scalar r = std::sqrt(r2);
-                const scalar pb = p.pressure[b] / (p.density[b] * p.density[b]);
-                sum += (model.mass * (pa + pb) * model.kernel.dWdr(r) / r) * rab;
+                sum += ((pa + pOverRho2[b]) * model.kernel.gradientFactor(r)) * rab;
             }
         }
-        grad[a] = sum;
+        grad[a] = model.mass * sum;
     }
 }
 

@@ -59,8 +59,8 @@ public:
                     if (divergence_ && r > 0)
                     {
                         const Vector ub = isFluid(p.type[b]) ? p.velocity[b] : Vector::Zero();
-                        divergence +=
-                            model.mass * (ub - p.velocity[a]).dot(rab) * model.kernel.dWdr(r) / r;
+                        divergence += model.mass * (ub - p.velocity[a]).dot(rab) *
+                                      model.kernel.gradientFactor(r);
                     }
                     if (p.freeSurface[b])
                         touchesSurface = true;

@@ -39,7 +39,8 @@ void correctSurfacePressureGradient(const ParticleSet& p, const NeighbourList& n
             if (r2 >= r2max || r2 == 0)
                 continue; // outside the support (the list holds a skin)
             const scalar r = std::sqrt(r2);
-            const Vector Vb_gradW = (model.mass / p.density[b] * model.kernel.dWdr(r) / r) * rab;
+            const Vector Vb_gradW =
+                (model.mass / p.density[b] * model.kernel.gradientFactor(r)) * rab;
             sum += (p.pressure[b] - p.pressure[a]) * Vb_gradW;
             B -= Vb_gradW * rab.transpose();
         }

@@ -73,10 +73,38 @@ public:
         return 0;
     }
 
+    // dW/dr / r, so that grad_a W_ab = gradientFactor(r) r_ab.  Written in q
+    // without the division by r where the kernel allows (the cubic spline's
+    // inner part, all of Wendland C2): the pair sweeps are bound by their
+    // divisions and square roots.  Finite at r = 0 for Wendland C2 and the
+    // cubic spline's inner part; callers skip r = 0 all the same.
+    scalar gradientFactor(scalar r) const
+    {
+        const scalar q = r * invH_;
+        const scalar c = sigma_ * invH_ * invH_;
+        if (type_ == Type::cubicSpline)
+        {
+            if (q < 1)
+                return c * (-3 + 2.25 * q);
+            if (q < 2)
+            {
+                const scalar s = 2 - q;
+                return -c * 0.75 * s * s / q;
+            }
+            return 0;
+        }
+        if (q < 2)
+        {
+            const scalar s = 1 - 0.5 * q;
+            return -c * 5 * s * s * s;
+        }
+        return 0;
+    }
+
     // grad_a W_ab for r_ab = r_a - r_b at distance r > 0.
     Vector gradW(const Vector& rab, scalar r) const
     {
-        return r > 0 ? Vector(rab * (dWdr(r) / r)) : Vector(Vector::Zero());
+        return r > 0 ? Vector(rab * gradientFactor(r)) : Vector(Vector::Zero());
     }
 
 private:

@@ -85,8 +85,8 @@ void PressurePoissonEquation::assemble(const ParticleSet& p, const NeighbourList
                 continue;
             const scalar r = std::sqrt(r2);
             const scalar rhoSum = p.density[a] + p.density[b];
-            const scalar dWdr = kernel.dWdr(r);
-            const scalar c = -8 * mass / (rhoSum * rhoSum) * dWdr * r / (r2 + eta2);
+            // One division a pair: the sweeps are bound by them.
+            const scalar c = -8 * mass * kernel.dWdr(r) * r / (rhoSum * rhoSum * (r2 + eta2));
             diagonal += c;
             const std::int32_t col = unknownOf_[b];
             if (col < 0)

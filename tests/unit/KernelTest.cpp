@@ -144,3 +144,20 @@ TEST(Kernel, UnknownNameIsAnError)
     EXPECT_THROW(SmoothingKernel::typeFromName("gaussian"), std::runtime_error);
     EXPECT_EQ(SmoothingKernel::typeFromName("wendlandC2"), SmoothingKernel::Type::wendlandC2);
 }
+
+// gradientFactor is dW/dr / r, written without the division where it can be.
+TEST(Kernel, GradientFactorIsTheDerivativeOverR)
+{
+    for (const auto type : {SmoothingKernel::Type::cubicSpline, SmoothingKernel::Type::wendlandC2})
+    {
+        const SmoothingKernel k(type, 0.013);
+        for (int i = 1; i <= 400; ++i)
+        {
+            const scalar r = k.radius() * i / 401.0;
+            EXPECT_NEAR(k.gradientFactor(r), k.dWdr(r) / r,
+                        1e-12 * std::abs(k.dWdr(r) / r) + 1e-300)
+                << SmoothingKernel::name(type) << " r/h = " << r / k.h();
+        }
+        EXPECT_EQ(k.gradientFactor(k.radius() * 1.01), 0.0);
+    }
+}

@@ -237,6 +237,7 @@ bool AggregationMultigridPreconditioner::build(const SparseMatrix& A,
             rowRange(levels_.back().n, static_cast<int>(k), static_cast<int>(blocks.size() - 1))
                 .first;
     blocks.back() = levels_.back().n;
+    levels_.back().blocks = blocks;
     // The aggregation and the Galerkin sums read the double-precision values
     // (a coarse row sums entries that nearly cancel); each level keeps them in
     // single precision for the cycle.
@@ -280,6 +281,7 @@ bool AggregationMultigridPreconditioner::build(const SparseMatrix& A,
 #pragma omp parallel for schedule(static)
         for (std::size_t i = 0; i < L.n; ++i)
             L.aggregate[i] = second[static_cast<std::size_t>(first[i])];
+        coarse.blocks = blocks;
         levels_.push_back(std::move(coarse));
         // The next pass reads this level's sums in double precision.
         std::swap(coarseValues_, c.value);
@@ -365,6 +367,13 @@ void AggregationMultigridPreconditioner::solveCoarsest() const
     }
 }
 
+bool AggregationMultigridPreconditioner::sharedAligned(std::size_t l, int team) const
+{
+    const Level& L = levels_[l];
+    return l + 1 < levels_.size() && L.n >= parallelLevelSize &&
+           L.blocks.size() == static_cast<std::size_t>(team) + 1;
+}
+
 void AggregationMultigridPreconditioner::cycle(std::size_t l, int thread, int team) const
 {
     const Level& L = levels_[l];
@@ -397,7 +406,18 @@ void AggregationMultigridPreconditioner::cycle(std::size_t l, int thread, int te
     // their values before the sweep (block Gauss-Seidel, Jacobi between the
     // blocks): deterministic, and the forward/backward pair stays symmetric.
     // With one thread (team == 1) it is plain symmetric Gauss-Seidel.
-    const auto [first, last] = rowRange(L.n, thread, team);
+    //
+    // Aligned: the team has one thread per aggregation block, so a thread's
+    // rows here are its block, and their aggregates are its block of the
+    // next level.  The restriction, the next level's forward sweep (from
+    // zero, its own rows only) and the prolongation then read only what the
+    // thread wrote itself: three of the five barriers of a level go.
+    const bool aligned = team == 1 || sharedAligned(l, team);
+    const auto [first, last] =
+        aligned && team > 1
+            ? std::pair<std::size_t, std::size_t>{L.blocks[static_cast<std::size_t>(thread)],
+                                                  L.blocks[static_cast<std::size_t>(thread) + 1]}
+            : rowRange(L.n, thread, team);
     const int lo = static_cast<int>(first), hi = static_cast<int>(last);
     // Forward sweep from x = 0: the rows after i, and the other blocks, are still 0.
     for (std::size_t i = first; i < last; ++i)
@@ -424,10 +444,16 @@ void AggregationMultigridPreconditioner::cycle(std::size_t l, int thread, int te
             s -= L.value[e] * L.x[static_cast<std::size_t>(L.inner[e])];
         L.r[i] = s;
     }
-    sync();
+    if (!aligned)
+        sync();
     const Level& C = levels_[l + 1];
     {
-        const auto [cFirst, cLast] = rowRange(C.n, thread, team);
+        const auto [cFirst, cLast] =
+            aligned && team > 1
+                ? std::pair<std::size_t, std::size_t>{C.blocks[static_cast<std::size_t>(thread)],
+                                                      C.blocks[static_cast<std::size_t>(thread) +
+                                                               1]}
+                : rowRange(C.n, thread, team);
         for (std::size_t I = cFirst; I < cLast; ++I)
         {
             scalar s = 0;
@@ -436,7 +462,10 @@ void AggregationMultigridPreconditioner::cycle(std::size_t l, int thread, int te
             C.b[I] = s;
         }
     }
-    sync();
+    // The next level reads only its own rows of C.b first if it is aligned
+    // too; otherwise (shared by rows, or thread 0's alone) it needs all.
+    if (!(aligned && sharedAligned(l + 1, team)))
+        sync();
     cycle(l + 1, thread, team);
     for (std::size_t i = first; i < last; ++i)
     {
@@ -456,7 +485,9 @@ void AggregationMultigridPreconditioner::cycle(std::size_t l, int thread, int te
         }
         L.x[k] += s * L.inverseDiagonal[k];
     }
-    sync();
+    // Aligned, the level above (or apply) reads this level's own rows only.
+    if (!aligned)
+        sync();
 }
 
 void AggregationMultigridPreconditioner::apply(const scalar* r, scalar* z, int thread,
@@ -465,7 +496,12 @@ void AggregationMultigridPreconditioner::apply(const scalar* r, scalar* z, int t
     const Level& F = levels_.front();
     const auto [first, last] = rowRange(F.n, thread, team);
     std::copy(r + first, r + last, F.b.begin() + static_cast<std::ptrdiff_t>(first));
+    // Aligned, the finest level's blocks are these row ranges and its
+    // forward sweep reads the thread's own rows of b only.
+    if (!sharedAligned(0, team))
+    {
 #pragma omp barrier
+    }
     cycle(0, thread, team);
     std::copy(F.x.begin() + static_cast<std::ptrdiff_t>(first),
               F.x.begin() + static_cast<std::ptrdiff_t>(last), z + first);

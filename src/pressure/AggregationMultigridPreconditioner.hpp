@@ -65,11 +65,16 @@ private:
         std::vector<scalar> inverseDiagonal; // 1 / a_ii
         std::vector<int> aggregate; // node -> node of the next level (all but the coarsest)
         std::vector<int> memberStart, members; // the nodes of each node of the next level
+        // The aggregation's blocks of rows, [blocks[k], blocks[k + 1]) (one a
+        // thread of the team that built it); aggregates never cross them.
+        std::vector<std::size_t> blocks;
         mutable std::vector<scalar> x, b, r;
     };
 
     // The cycle from level l down, called by every thread of the team.
     void cycle(std::size_t l, int thread, int team) const;
+    // Whether level l is smoothed by the team with one aggregation block a thread.
+    bool sharedAligned(std::size_t l, int team) const;
     void solveCoarsest() const;
     void gaussSeidel(const Level& L, bool forward) const;
     void groupMembers(Level& L) const;

@@ -311,6 +311,55 @@ TEST(PressureSolvers, MultigridCycleIsSymmetricPositiveDefinite)
     }
 }
 
+// A matrix large enough for the team to share the finest levels, one
+// aggregation block a thread (the cycle's aligned path, fewer barriers):
+// still one fixed symmetric positive definite operator.
+TEST(PressureSolvers, MultigridCycleSharedByTheTeamIsSymmetric)
+{
+    const SparseMatrix A = poisson2D(110); // 12 100 unknowns: two shared levels
+    const auto n = static_cast<std::size_t>(A.rows());
+    std::vector<int> diagonal(n);
+    for (std::size_t i = 0; i < n; ++i)
+        for (int e = A.outerIndexPtr()[i]; e < A.outerIndexPtr()[i + 1]; ++e)
+            if (static_cast<std::size_t>(A.innerIndexPtr()[e]) == i)
+                diagonal[i] = e;
+    const int threads = omp_get_max_threads();
+    omp_set_num_threads(2); // the build makes one aggregation block a thread
+    AggregationMultigridPreconditioner M;
+    std::string message;
+    const bool built = M.build(A, diagonal, message);
+    omp_set_num_threads(threads);
+    ASSERT_TRUE(built) << message;
+    ASSERT_GE(M.unknowns(1), 2000u); // the second level is shared too
+    std::mt19937 rng(5);
+    std::normal_distribution<scalar> normal;
+    for (int trial = 0; trial < 3; ++trial)
+    {
+        ScalarField u(n), v(n), Mu(n), Mv(n), Mu2(n);
+        for (std::size_t i = 0; i < n; ++i)
+            u[i] = normal(rng), v[i] = normal(rng);
+#pragma omp parallel num_threads(2)
+        {
+            M.apply(u.data(), Mu.data(), omp_get_thread_num(), omp_get_num_threads());
+            M.apply(v.data(), Mv.data(), omp_get_thread_num(), omp_get_num_threads());
+            M.apply(u.data(), Mu2.data(), omp_get_thread_num(), omp_get_num_threads());
+        }
+        const scalar scale = Mu.norm() * v.norm();
+        EXPECT_NEAR(Mu.dot(v), u.dot(Mv), 1e-10 * scale);
+        EXPECT_GT(Mu.dot(u), 0);
+        EXPECT_EQ((Mu - Mu2).norm(), 0.0) << "the same input gave another output";
+    }
+    // A team of another size than the build's takes the general path.
+    for (const int team : {1, 2})
+    {
+        ScalarField u = ScalarField::Ones(static_cast<Eigen::Index>(n)), Mu(n);
+#pragma omp parallel num_threads(team)
+        M.apply(u.data(), Mu.data(), omp_get_thread_num(), omp_get_num_threads());
+        EXPECT_TRUE(Mu.allFinite()) << team;
+        EXPECT_GT(Mu.dot(u), 0) << team;
+    }
+}
+
 TEST(PressureSolvers, RelTolStopsEarlier)
 {
     const SparseMatrix A = poisson2D(30);

@@ -37,7 +37,10 @@ namespace
 {
 template <class T> void permute(std::vector<T>& field, const std::vector<std::size_t>& order)
 {
+    // Every step reorders every field by cell: on the whole team, or the
+    // other thread waits through it.
     std::vector<T> out(order.size());
+#pragma omp parallel for schedule(static)
     for (std::size_t i = 0; i < order.size(); ++i)
     {
         out[i] = field[order[i]];

@@ -47,6 +47,12 @@ StepDriver::StepDriver(const SolverSettings& settings, const RunControl& control
     fields_.particles = std::move(start.particles);
 }
 
+void StepDriver::recordMomentumTerms()
+{
+    if (!fields_.momentumTerms)
+        fields_.momentumTerms = std::make_unique<MomentumTerms>();
+}
+
 TimeStepChoice StepDriver::choose(double t)
 {
     // The viscous limit with the eddy viscosity of the last step as well.

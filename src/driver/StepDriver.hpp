@@ -50,6 +50,10 @@ public:
     const ParticleSet& lastGood() const { return lastGood_; }
     const PhaseTimes& times() const { return fields_.times; }
     const SolverFields& fields() const { return fields_; }
+    // From now on each step records its momentum terms (a momentum budget
+    // asked for them); null until then.  They are those of the last step.
+    void recordMomentumTerms();
+    const MomentumTerms* momentumTerms() const { return fields_.momentumTerms.get(); }
     scalar courant(double dt) const { return timeStep_.courant(last_.maxSpeed, dt); }
 
     // The state at time t with what a restart needs, for writing.

@@ -48,16 +48,39 @@ void predict(SolverFields& f, const SphModel& model, const SphSchemes& schemes,
     f.oldPosition = p.position;
     f.oldVelocity = p.velocity;
     f.acceleration.assign(n, Vector::Zero());
+    MomentumTerms* terms = f.momentumTerms.get();
+    if (terms)
+        terms->start(p.velocity, dt);
+    // With a budget each term goes into an array of its own (the viscous
+    // term's wall share as well), summed into the acceleration below.
+    std::vector<Vector>& viscous = terms ? terms->viscous : f.acceleration;
+    std::vector<Vector>& wallShear = terms ? terms->wallShear : f.acceleration;
+    std::vector<Vector>& turbulent = terms ? terms->turbulence : f.acceleration;
     if (nu > 0)
     {
-        addViscousAcceleration(p, f.neighbours, model, nu, f.acceleration, schemes.wallShear);
+        addViscousAcceleration(p, f.neighbours, model, nu, viscous, schemes.wallShear,
+                               terms ? &terms->wallShear : nullptr);
     }
     if (schemes.wallShear == WallShear::friction)
-        addWallFriction(p, f.neighbours, model, schemes.wallFriction, f.acceleration);
+        addWallFriction(p, f.neighbours, model, schemes.wallFriction, wallShear);
     if (turbulence)
     {
-        turbulence->addAcceleration(p, f.neighbours, model, f.acceleration, f.nut);
+        turbulence->addAcceleration(p, f.neighbours, model, turbulent, f.nut);
         report.maxNut = f.nut.empty() ? 0 : *std::max_element(f.nut.begin(), f.nut.end());
+    }
+    if (terms)
+    {
+#pragma omp parallel for schedule(static)
+        for (std::size_t a = 0; a < n; ++a)
+        {
+            if (!isFluid(p.type[a]))
+                continue;
+            f.acceleration[a] = terms->viscous[a] + terms->wallShear[a] + terms->turbulence[a];
+            terms->gravity[a] = model.g * dt;
+            terms->viscous[a] *= dt;
+            terms->wallShear[a] *= dt;
+            terms->turbulence[a] *= dt;
+        }
     }
     scalar maxMove2 = 0;
 #pragma omp parallel for schedule(static) reduction(max : maxMove2)
@@ -82,6 +105,8 @@ void predict(SolverFields& f, const SphModel& model, const SphSchemes& schemes,
         f.neighbours.applyLastOrder(f.oldVelocity);
         if (f.nut.size() == p.size())
             f.neighbours.applyLastOrder(f.nut);
+        if (terms)
+            terms->forEachArray([&](std::vector<Vector>& a) { f.neighbours.applyLastOrder(a); });
         f.wallPressure.update(p);
         report.neighboursRebuilt = true;
     }
@@ -179,6 +204,7 @@ void correct(SolverFields& f, const SphModel& model, const SphSchemes& schemes, 
     schemes.surfacePressureGradient->apply(p, f.neighbours, model, f.acceleration);
     const std::size_t n = p.size();
     const bool correctPositions = f.positionCorrection.size() == n;
+    MomentumTerms* terms = f.momentumTerms.get();
     scalar maxSpeed2 = 0;
     scalar maxAcc2 = 0;
 #pragma omp parallel for schedule(static) reduction(max : maxSpeed2, maxAcc2)
@@ -186,6 +212,8 @@ void correct(SolverFields& f, const SphModel& model, const SphSchemes& schemes, 
     {
         if (!isFluid(p.type[a]))
             continue;
+        if (terms)
+            terms->pressure[a] = -f.acceleration[a] * dt;
         p.velocity[a] -= f.acceleration[a] * dt;
         p.position[a] = f.oldPosition[a] + 0.5 * dt * (f.oldVelocity[a] + p.velocity[a]);
         if (correctPositions)
@@ -195,8 +223,24 @@ void correct(SolverFields& f, const SphModel& model, const SphSchemes& schemes, 
     }
     report.maxSpeed = std::sqrt(maxSpeed2);
     report.maxAcceleration = std::sqrt(maxAcc2) / dt;
-    report.wallContacts = schemes.wallCollision->separate(p, f.neighbours, model, f.acceleration);
-    report.maxShift = schemes.shifting->shift(p, f.neighbours, model, f.acceleration);
+    if (!terms)
+    {
+        report.wallContacts =
+            schemes.wallCollision->separate(p, f.neighbours, model, f.acceleration);
+        report.maxShift = schemes.shifting->shift(p, f.neighbours, model, f.acceleration);
+        return;
+    }
+    // The collision's velocity change from the velocities around it; its
+    // and the shifting's displacements are their work arrays (left zero by
+    // `none`).
+    terms->wallCollision = p.velocity;
+    report.wallContacts =
+        schemes.wallCollision->separate(p, f.neighbours, model, terms->collisionDisplacement);
+#pragma omp parallel for schedule(static)
+    for (std::size_t a = 0; a < n; ++a)
+        terms->wallCollision[a] =
+            isFluid(p.type[a]) ? Vector(p.velocity[a] - terms->wallCollision[a]) : Vector::Zero();
+    report.maxShift = schemes.shifting->shift(p, f.neighbours, model, terms->shifting);
 }
 
 std::size_t removeEscapedParticles(SolverFields& f, const DomainBounds& domain)
@@ -214,6 +258,13 @@ std::size_t removeEscapedParticles(SolverFields& f, const DomainBounds& domain)
     }
     if (count > 0)
     {
+        if (MomentumTerms* terms = f.momentumTerms.get())
+        {
+            for (std::size_t a = 0; a < p.size(); ++a)
+                if (remove[a])
+                    terms->removedIds.push_back(p.id[a]);
+            terms->removeIf(remove);
+        }
         p.removeIf(remove);
     }
     return count;

@@ -9,6 +9,7 @@
 //                  then schemes.wallCollision and schemes.shifting
 //
 // Each piece is a short function over the solver's fields; none touches a file.
+#include "dynamics/MomentumTerms.hpp"
 #include "dynamics/SphModel.hpp"
 #include "dynamics/SphSchemes.hpp"
 #include "dynamics/Turbulence.hpp"
@@ -52,6 +53,10 @@ struct SolverFields
     PressurePoissonEquation poisson;
     scalar neighbourSkin = 0;
     PhaseTimes times;
+    // Each term of the step's velocity change, per particle, when a momentum
+    // budget asks for them (MomentumTerms.hpp); null otherwise, and the step
+    // then records nothing.
+    std::unique_ptr<MomentumTerms> momentumTerms;
 };
 
 // Measures of a step, for the log and the time-step control.
@@ -86,7 +91,8 @@ void solvePressure(SolverFields& f, const SphModel& model, const SphSchemes& sch
 void correct(SolverFields& f, const SphModel& model, const SphSchemes& schemes, scalar dt,
              StepReport& report);
 
-// Removes fluid particles outside the domain; returns how many.
+// Removes fluid particles outside the domain; returns how many (with
+// f.momentumTerms, their entries go and their ids are kept there).
 std::size_t removeEscapedParticles(SolverFields& f, const DomainBounds& domain);
 
 // Largest fluid speed.

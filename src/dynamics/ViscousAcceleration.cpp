@@ -68,7 +68,8 @@ void addWallFriction(const ParticleSet& p, const NeighbourList& nl, const SphMod
 }
 
 void addViscousAcceleration(const ParticleSet& p, const NeighbourList& nl, const SphModel& model,
-                            scalar nu, std::vector<Vector>& acceleration, WallShear wallShear)
+                            scalar nu, std::vector<Vector>& acceleration, WallShear wallShear,
+                            std::vector<Vector>* wallPart)
 {
     const std::size_t n = p.size();
     const scalar r2max = model.kernel.radius() * model.kernel.radius();
@@ -82,10 +83,12 @@ void addViscousAcceleration(const ParticleSet& p, const NeighbourList& nl, const
         if (!isFluid(p.type[a]))
             continue;
         Vector sum = Vector::Zero();
+        Vector wallSum = Vector::Zero();
         for (const std::int32_t* it = nl.begin(a); it != nl.end(a); ++it)
         {
             const std::size_t b = static_cast<std::size_t>(*it);
-            if (!noSlip && !isFluid(p.type[b]))
+            const bool wall = !isFluid(p.type[b]);
+            if (!noSlip && wall)
                 continue;
             const Vector rab = p.position[a] - p.position[b];
             const scalar r2 = rab.squaredNorm();
@@ -93,11 +96,17 @@ void addViscousAcceleration(const ParticleSet& p, const NeighbourList& nl, const
                 continue;
             const scalar r = std::sqrt(r2);
             const scalar rDotGradW = model.kernel.dWdr(r) * r;
-            const Vector ub = isFluid(p.type[b]) ? p.velocity[b] : Vector::Zero();
-            sum += (c * rDotGradW / ((p.density[a] + p.density[b]) * (r2 + eta2))) *
-                   (p.velocity[a] - ub);
+            const Vector ub = wall ? Vector::Zero() : p.velocity[b];
+            const Vector term = (c * rDotGradW / ((p.density[a] + p.density[b]) * (r2 + eta2))) *
+                                (p.velocity[a] - ub);
+            if (wall && wallPart)
+                wallSum += term;
+            else
+                sum += term;
         }
         acceleration[a] += sum;
+        if (wallPart)
+            (*wallPart)[a] += wallSum;
     }
 }
 

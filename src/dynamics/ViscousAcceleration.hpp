@@ -53,8 +53,12 @@ void addWallFriction(const ParticleSet& particles, const NeighbourList& neighbou
                      const SphModel& model, scalar frictionCoefficient,
                      std::vector<Vector>& acceleration);
 
+// wallPart: when given, the wall and dummy neighbours' share of the sum (a
+// no-slip wall's shear) is added there instead of to `acceleration` (a
+// momentum budget's wallShear term; MomentumTerms.hpp).
 void addViscousAcceleration(const ParticleSet& particles, const NeighbourList& neighbours,
                             const SphModel& model, scalar nu, std::vector<Vector>& acceleration,
-                            WallShear wallShear = WallShear::noSlip);
+                            WallShear wallShear = WallShear::noSlip,
+                            std::vector<Vector>* wallPart = nullptr);
 
 } // namespace isph

@@ -118,7 +118,11 @@ int main(int argc, char* argv[])
             const auto functions =
                 readFunctionObjects(Dictionary::readFile(caseDir / "system/controlDict"), context);
             for (const auto& f : functions)
+            {
+                if (f->needsMomentumTerms())
+                    driver.recordMomentumTerms();
                 f->execute(t, driver.particles());
+            }
             label step = 0;
 
             // Writes the last good state (unless it is on disk) and stops with the cause.
@@ -160,13 +164,15 @@ int main(int argc, char* argv[])
                 log.escaped(outcome.escaped);
                 log.endStep(outcome.report);
                 for (const auto& f : functions)
-                    f->execute(t, driver.particles());
+                    f->executeAfterStep(t, driver.particles(), driver.momentumTerms());
 
                 const bool write = schedule.isWriteStep(t, dt, step);
                 if (write)
                     log.written(output.write(driver.state(t, dt)), t);
                 running = !schedule.stopAfter(t, write);
             }
+            for (const auto& f : functions)
+                f->end();
             log.finish(driver.times(), step, driver.particles().size());
         });
 }

@@ -1,5 +1,6 @@
 #include "case/FunctionObject.hpp"
 
+#include "case/MomentumBudget.hpp"
 #include "case/Probes.hpp"
 #include "core/FatalError.hpp"
 #include "dictionary/Dictionary.hpp"
@@ -7,8 +8,31 @@
 #include "setup/ParticleSetupSpecReader.hpp"
 #include "setup/WallSide.hpp"
 
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
 namespace isph
 {
+
+std::string rowsBefore(const std::filesystem::path& file, double startTime)
+{
+    std::ifstream in(file);
+    std::string kept, line;
+    while (std::getline(in, line))
+    {
+        if (!line.empty() && line[0] != '#')
+        {
+            std::istringstream s(line);
+            double t = 0;
+            if (!(s >> t) || t >= startTime - 1e-12 * std::max(1.0, std::abs(startTime)))
+                break;
+        }
+        kept += line + "\n";
+    }
+    return kept;
+}
 
 std::function<std::string(const Vector&)> wallBehindTest(const std::filesystem::path& caseDir)
 {
@@ -47,7 +71,7 @@ std::vector<std::unique_ptr<FunctionObject>> readFunctionObjects(const Dictionar
                          ": keyword 'functions': expected a sub-dictionary of function objects, "
                          "e.g. functions { wallProbes { type probes; ... } }");
     const Dictionary& functions = controlDict.subDict("functions");
-    const std::vector<std::string> types{"probes"};
+    const std::vector<std::string> types{"probes", "momentumBudget"};
     for (const std::string& name : functions.keywords())
     {
         if (!functions.isDict(name))
@@ -56,10 +80,12 @@ std::vector<std::unique_ptr<FunctionObject>> readFunctionObjects(const Dictionar
         const Dictionary& dict = functions.subDict(name);
         if (!dict.found("type"))
             throw FatalError(functions.location(name) + ": function object '" + name +
-                             "': keyword 'type' missing: expected one of (probes)");
+                             "': keyword 'type' missing: expected one of (probes momentumBudget)");
         const std::string type = dict.getWord("type", types);
         if (type == "probes")
             list.push_back(std::make_unique<Probes>(name, dict, c));
+        else if (type == "momentumBudget")
+            list.push_back(std::make_unique<MomentumBudget>(name, dict, c));
     }
     return list;
 }

@@ -3,6 +3,7 @@
 //   functions
 //   {
 //       wallProbes { type probes; fields (p); probeLocations ((1.61 0.003 0)); }
+//       tongue     { type momentumBudget; min (0 -0.02 0); max (4.62 0.3 0); }
 //   }
 // asks to be done at the start and after every time step, each entry a
 // model chosen by `type` (an unknown type lists the valid ones).  They see
@@ -21,6 +22,7 @@ namespace isph
 
 struct ParticleSet;
 struct SphModel;
+struct MomentumTerms;
 class Dictionary;
 
 // What a function object is built with.
@@ -42,9 +44,28 @@ class FunctionObject
 {
 public:
     virtual ~FunctionObject() = default;
-    // At the start time and after each step.
+    // At the start time (and after each step, unless executeAfterStep is overridden).
     virtual void execute(double t, const ParticleSet& particles) = 0;
+
+    // Whether it needs each step's momentum terms: the step records them
+    // only when a function object asks (dynamics/MomentumTerms.hpp).
+    virtual bool needsMomentumTerms() const { return false; }
+
+    // After each step, with the step's terms when needsMomentumTerms() (null
+    // otherwise); by default execute(t, particles).
+    virtual void executeAfterStep(double t, const ParticleSet& particles, const MomentumTerms*)
+    {
+        execute(t, particles);
+    }
+
+    // Once, when the run has reached its end time (not after a failure).
+    virtual void end() {}
 };
+
+// The lines of an existing postProcessing file up to (not including) the
+// row of startTime: a run started again from the same time replaces its
+// rows ("" when the file has none).
+std::string rowsBefore(const std::filesystem::path& file, double startTime);
 
 // The wall a point lies more than a quarter spacing behind (on its solid
 // side, or inside a block) by the walls of the case's

@@ -67,25 +67,6 @@ std::vector<Vector> readLocations(const Dictionary& dict, const FunctionObjectCo
     return out;
 }
 
-// Keeps the lines of an existing probe file up to (not including) the
-// start time: a run started again from the same time replaces its rows.
-std::string keptRows(const fs::path& file, double startTime)
-{
-    std::ifstream in(file);
-    std::string kept, line;
-    while (std::getline(in, line))
-    {
-        if (!line.empty() && line[0] != '#')
-        {
-            std::istringstream s(line);
-            double t = 0;
-            if (!(s >> t) || t >= startTime - 1e-12 * std::max(1.0, std::abs(startTime)))
-                break;
-        }
-        kept += line + "\n";
-    }
-    return kept;
-}
 } // namespace
 
 const std::vector<std::string>& Probes::fieldNames()
@@ -115,7 +96,7 @@ Probes::Probes(const std::string& name, const Dictionary& dict, const FunctionOb
     for (const std::string& f : fields_)
     {
         const fs::path file = dir / f;
-        const std::string kept = fs::exists(file) ? keptRows(file, c.startTime) : "";
+        const std::string kept = fs::exists(file) ? rowsBefore(file, c.startTime) : "";
         std::ofstream out(file, std::ios::trunc);
         if (!out)
             throw FatalError("cannot write " + file.string());

@@ -3,7 +3,7 @@
 # Allclean) as a user would, and checks what they wrote.  One thread each, since ctest runs two at once
 # on CI's two cores.
 add_executable(caseTests CaseRunner.cpp SolverCaseTest.cpp HydrostaticTankTest.cpp
-  SchemeRegressionTest.cpp RunManagementCaseTest.cpp)
+  SchemeRegressionTest.cpp RunManagementCaseTest.cpp MomentumBudgetCaseTest.cpp)
 target_link_libraries(caseTests PRIVATE isph GTest::gtest GTest::gtest_main)
 target_compile_definitions(caseTests PRIVATE
   ISPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}" ISPH_BIN_DIR="${ISPH_BIN_DIR}"

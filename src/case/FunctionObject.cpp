@@ -1,6 +1,7 @@
 #include "case/FunctionObject.hpp"
 
 #include "case/Forces.hpp"
+#include "case/MomentumBudget.hpp"
 #include "case/Probes.hpp"
 #include "core/FatalError.hpp"
 #include "dictionary/Dictionary.hpp"
@@ -71,7 +72,7 @@ std::vector<std::unique_ptr<FunctionObject>> readFunctionObjects(const Dictionar
                          ": keyword 'functions': expected a sub-dictionary of function objects, "
                          "e.g. functions { wallProbes { type probes; ... } }");
     const Dictionary& functions = controlDict.subDict("functions");
-    const std::vector<std::string> types{"probes", "forces"};
+    const std::vector<std::string> types{"probes", "forces", "momentumBudget"};
     for (const std::string& name : functions.keywords())
     {
         if (!functions.isDict(name))
@@ -80,12 +81,14 @@ std::vector<std::unique_ptr<FunctionObject>> readFunctionObjects(const Dictionar
         const Dictionary& dict = functions.subDict(name);
         if (!dict.found("type"))
             throw FatalError(functions.location(name) + ": function object '" + name +
-                             "': keyword 'type' missing: expected one of (probes forces)");
+                             "': keyword 'type' missing: expected one of (probes forces momentumBudget)");
         const std::string type = dict.getWord("type", types);
         if (type == "probes")
             list.push_back(std::make_unique<Probes>(name, dict, c));
         else if (type == "forces")
             list.push_back(std::make_unique<Forces>(name, dict, c));
+        else if (type == "momentumBudget")
+            list.push_back(std::make_unique<MomentumBudget>(name, dict, c));
     }
     return list;
 }

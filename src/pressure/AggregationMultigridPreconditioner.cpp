@@ -1,5 +1,7 @@
 #include "pressure/AggregationMultigridPreconditioner.hpp"
 
+#include "core/TeamBarrier.hpp"
+
 #include <omp.h>
 
 #include <algorithm>
@@ -367,6 +369,18 @@ void AggregationMultigridPreconditioner::solveCoarsest() const
     }
 }
 
+void AggregationMultigridPreconditioner::sync(int team) const
+{
+    if (team <= 1)
+        return;
+    if (barrier_ && barrier_->team() == team)
+    {
+        barrier_->wait();
+        return;
+    }
+#pragma omp barrier
+}
+
 bool AggregationMultigridPreconditioner::sharedAligned(std::size_t l, int team) const
 {
     const Level& L = levels_[l];
@@ -381,10 +395,7 @@ void AggregationMultigridPreconditioner::cycle(std::size_t l, int thread, int te
     {
         if (thread == 0)
             solveCoarsest();
-        if (team > 1)
-        {
-#pragma omp barrier
-        }
+        sync(team);
         return;
     }
     if (team > 1 && L.n < parallelLevelSize)
@@ -392,16 +403,10 @@ void AggregationMultigridPreconditioner::cycle(std::size_t l, int thread, int te
         // Too small to share: thread 0 takes this level and those below.
         if (thread == 0)
             cycle(l, 0, 1);
-#pragma omp barrier
+        sync(team);
         return;
     }
-    const auto sync = [team]()
-    {
-        if (team > 1)
-        {
-#pragma omp barrier
-        }
-    };
+    const auto sync = [this, team]() { this->sync(team); };
     // Each thread smooths its own rows, the other threads' rows taken at
     // their values before the sweep (block Gauss-Seidel, Jacobi between the
     // blocks): deterministic, and the forward/backward pair stays symmetric.
@@ -499,13 +504,11 @@ void AggregationMultigridPreconditioner::apply(const scalar* r, scalar* z, int t
     // Aligned, the finest level's blocks are these row ranges and its
     // forward sweep reads the thread's own rows of b only.
     if (!sharedAligned(0, team))
-    {
-#pragma omp barrier
-    }
+        sync(team);
     cycle(0, thread, team);
     std::copy(F.x.begin() + static_cast<std::ptrdiff_t>(first),
               F.x.begin() + static_cast<std::ptrdiff_t>(last), z + first);
-#pragma omp barrier
+    sync(team);
 }
 
 } // namespace isph

@@ -40,6 +40,7 @@ public:
                std::string& message) override;
     void apply(const scalar* r, scalar* z, int thread, int team) const override;
     bool isLocal(int) const override { return false; }
+    void useBarrier(TeamBarrier* b) override { barrier_ = b; }
     std::string name() const override { return "AMG"; }
 
     std::size_t levels() const { return levels_.size(); }
@@ -80,6 +81,9 @@ private:
     void groupMembers(Level& L) const;
 
     std::vector<Level> levels_;
+    // The solver's barrier while it solves; OpenMP's own otherwise.
+    void sync(int team) const;
+    TeamBarrier* barrier_ = nullptr;
     std::vector<scalar> coarseValues_; // the last coarse level's sums, in double precision
     bool denseCoarsest_ = true;
     Eigen::LLT<Eigen::MatrixXd> coarsest_;

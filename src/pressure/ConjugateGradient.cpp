@@ -1,10 +1,13 @@
 #include "pressure/ConjugateGradient.hpp"
 
+#include "core/TeamBarrier.hpp"
+
 #include <omp.h>
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <tuple>
 #include <utility>
 
@@ -120,10 +123,19 @@ SolverPerformance ConjugateGradient::solve(const SparseMatrix& Ain, const Scalar
     bool converged = false;
     std::string failure;
 
+    // The region's barriers spin briefly before sleeping (TeamBarrier.hpp);
+    // the preconditioner's cycle passes the same one.
+    std::optional<TeamBarrier> barrier;
 #pragma omp parallel num_threads(threads)
     {
         const int tid = omp_get_thread_num();
         const int team = omp_get_num_threads();
+#pragma omp single
+        {
+            barrier.emplace(team);
+            preconditioner_->useBarrier(&*barrier);
+        } // (implicit barrier)
+        const auto sync = [&]() { barrier->wait(); };
         const auto [first, last] = rowRange(n, tid, team);
         const bool local = M.isLocal(team);
         int round = 0;
@@ -134,7 +146,7 @@ SolverPerformance ConjugateGradient::solve(const SparseMatrix& Ain, const Scalar
             PartialSum* buffer = partial.data() + (round++ & 1) * threads;
             buffer[tid].value[0] = u;
             buffer[tid].value[1] = v;
-#pragma omp barrier
+            sync();
             std::pair<scalar, scalar> sum{0, 0};
             for (int t = 0; t < team; ++t)
             {
@@ -146,9 +158,7 @@ SolverPerformance ConjugateGradient::solve(const SparseMatrix& Ain, const Scalar
         auto applyM = [&]()
         {
             if (!local)
-            {
-#pragma omp barrier
-            }
+                sync();
             M.apply(r, z, tid, team);
         };
         // r = b - A x on the thread's rows; returns |r|^2 (after a barrier).
@@ -232,7 +242,7 @@ SolverPerformance ConjugateGradient::solve(const SparseMatrix& Ain, const Scalar
                 rz = rzNew;
                 for (std::size_t i = first; i < last; ++i)
                     p[i] = z[i] + beta * p[i];
-#pragma omp barrier
+                sync();
             }
             // Confirm with the true residual (x is complete: a barrier
             // follows its last update).
@@ -266,6 +276,7 @@ SolverPerformance ConjugateGradient::solve(const SparseMatrix& Ain, const Scalar
         }
     }
 
+    preconditioner_->useBarrier(nullptr);
     perf.initialResidual = initialResidual;
     perf.finalResidual = finalResidual;
     perf.iterations = iterations;

@@ -19,6 +19,8 @@
 namespace isph
 {
 
+class TeamBarrier;
+
 // Rows [first, second) of `thread` among `team` (equal counts, contiguous).
 inline std::pair<std::size_t, std::size_t> rowRange(std::size_t n, int thread, int team)
 {
@@ -45,6 +47,11 @@ public:
     // on its rowRange only.  Not local: r is complete on entry (the solver
     // has passed a barrier) and z is complete on return (apply ends on one).
     virtual void apply(const scalar* r, scalar* z, int thread, int team) const = 0;
+
+    // The barrier of the solver's region, for a preconditioner whose apply()
+    // synchronises the team (nullptr: OpenMP's own).  Set by the solver
+    // around its parallel region.
+    virtual void useBarrier(TeamBarrier*) {}
 
     // Whether apply() by `team` threads keeps to the threads' own rows.
     virtual bool isLocal(int team) const = 0;

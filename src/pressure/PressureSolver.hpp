@@ -26,9 +26,11 @@ struct PressureSolverControls
     scalar tolerance = 1e-8;            // absolute bound on the normalised residual
     scalar relTol = 0;                  // bound relative to the initial residual
     int maxIter = 1000;
-    // preconditioner auto: AMG from this many unknowns on, blockMIC0 below
-    // (the crossover measured in benchmark/measurements.md).
-    std::size_t multigridAbove = 8000;
+    // preconditioner auto: AMG from this many unknowns on, blockMIC0 below.
+    // Measured (isphBenchmark, the dam break, ms/step, 1 / 2 threads): 2 016
+    // fluid particles blockMIC0 3.4 / 4.3, AMG 4.9 / 5.5; 5 000: 9.0-9.5 /
+    // 5.6-5.7 against 7.4-7.5 / 5.6-5.8; 20 000: 49-55 / 32 against 31 / 20.
+    std::size_t multigridAbove = 4000;
 };
 
 struct SolverPerformance

@@ -22,6 +22,11 @@ public:
         active_->apply(r, z, thread, team);
     }
     bool isLocal(int team) const override { return active_->isLocal(team); }
+    void useBarrier(TeamBarrier* b) override
+    {
+        small_->useBarrier(b);
+        large_->useBarrier(b);
+    }
     // The one chosen for the last matrix ("blockMIC0" before any).
     std::string name() const override { return active_->name(); }
 

@@ -31,8 +31,9 @@ void keepFreedMemory()
     // A step frees and allocates the same large arrays again (the matrix,
     // the multigrid levels, the reordered fields).  glibc serves blocks above
     // its mmap threshold with fresh pages and returns them on free, so every
-    // step paid a page fault and a zeroing per page: 4.6 % of a step at
-    // 89 216 particles (perf, the kernel's page-fault handler).  A fixed
+    // step paid a page fault and a zeroing per page.  perf, isphBenchmark at
+    // 89 216 particles, 1 thread (the particle generation included): the
+    // kernel's paging path 4.6 % of the samples before, 3.4 % after.  A fixed
     // threshold at its maximum (32 MiB on 64-bit) and no trimming keep freed
     // blocks in the heap for the next step.
     ::mallopt(M_MMAP_THRESHOLD, 32 * 1024 * 1024);

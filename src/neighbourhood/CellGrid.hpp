@@ -23,6 +23,34 @@ public:
     std::size_t linearIndex(const std::array<long, dim>& c) const;
     bool inside(const std::array<long, dim>& c) const;
 
+    // Calls f(first, last) with the sorted index range [cellStart[cell],
+    // cellStart[cell + 1]) of each of the 3^dim cells round `centre` that lie
+    // inside the grid (the neighbour search of a point against sorted points).
+    template <class F>
+    void forEachCellAround(const std::array<long, dim>& centre,
+                           const std::vector<std::size_t>& cellStart, F&& f) const
+    {
+        std::array<long, dim> k{};
+        k.fill(-1);
+        while (true)
+        {
+            std::array<long, dim> cell{};
+            for (int d = 0; d < dim; ++d)
+                cell[d] = centre[d] + k[d];
+            if (inside(cell))
+            {
+                const std::size_t index = linearIndex(cell);
+                f(cellStart[index], cellStart[index + 1]);
+            }
+            int d = 0;
+            while (d < dim && k[d] == 1)
+                k[d++] = -1;
+            if (d == dim)
+                return;
+            ++k[d];
+        }
+    }
+
     // Sort order of the positions by cell (stable counting sort) and the first
     // sorted index of every cell (cellStart has cellCount()+1 entries).
     void sortByCell(const std::vector<Vector>& positions, std::vector<std::size_t>& order,

@@ -44,37 +44,23 @@ ProbeValues ProbeSampler::sample(const ParticleSet& p, scalar mass) const
             if (!isFluid(p.type[b]))
                 continue;
             const std::array<long, dim> c = grid_.cellCoordinates(p.position[b]);
-            // The 3^dim cells around the particle's.
-            std::array<long, dim> k{};
-            for (int d = 0; d < dim; ++d)
-                k[d] = -1;
-            while (true)
-            {
-                std::array<long, dim> cell{};
-                for (int d = 0; d < dim; ++d)
-                    cell[d] = c[d] + k[d];
-                if (grid_.inside(cell))
-                {
-                    const std::size_t index = grid_.linearIndex(cell);
-                    for (std::size_t s = cellStart_[index]; s < cellStart_[index + 1]; ++s)
-                    {
-                        const std::size_t i = order_[s];
-                        const scalar r2 = (points_[i] - p.position[b]).squaredNorm();
-                        if (r2 >= r2max)
-                            continue;
-                        const scalar w = kernel_.W(std::sqrt(r2)) * mass / p.density[b];
-                        wSum[base + i] += w;
-                        pSum[base + i] += w * p.pressure[b];
-                        uSum[base + i] += w * p.velocity[b];
-                    }
-                }
-                int d = 0;
-                while (d < dim && k[d] == 1)
-                    k[d++] = -1;
-                if (d == dim)
-                    break;
-                ++k[d];
-            }
+            grid_.forEachCellAround(c, cellStart_,
+                                    [&](std::size_t first, std::size_t last)
+                                    {
+                                        for (std::size_t s = first; s < last; ++s)
+                                        {
+                                            const std::size_t i = order_[s];
+                                            const scalar r2 =
+                                                (points_[i] - p.position[b]).squaredNorm();
+                                            if (r2 >= r2max)
+                                                continue;
+                                            const scalar w =
+                                                kernel_.W(std::sqrt(r2)) * mass / p.density[b];
+                                            wSum[base + i] += w;
+                                            pSum[base + i] += w * p.pressure[b];
+                                            uSum[base + i] += w * p.velocity[b];
+                                        }
+                                    });
         }
     }
     for (int t = 0; t < threads; ++t)

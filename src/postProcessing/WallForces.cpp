@@ -101,19 +101,11 @@ WallForce WallForceSampler::sample(const ParticleSet& p, const WallForceTerms& t
             std::size_t nearest = slots;
             Vector normal = Vector::Zero();
             const std::array<long, dim> c = grid_.cellCoordinates(ra);
-            // The 3^dim cells around the particle's.
-            std::array<long, dim> k{};
-            for (int d = 0; d < dim; ++d)
-                k[d] = -1;
-            while (true)
-            {
-                std::array<long, dim> cell{};
-                for (int d = 0; d < dim; ++d)
-                    cell[d] = c[d] + k[d];
-                if (grid_.inside(cell))
+            grid_.forEachCellAround(
+                c, cellStart_,
+                [&](std::size_t first, std::size_t last)
                 {
-                    const std::size_t index = grid_.linearIndex(cell);
-                    for (std::size_t q = cellStart_[index]; q < cellStart_[index + 1]; ++q)
+                    for (std::size_t q = first; q < last; ++q)
                     {
                         const std::size_t s = order_[q];
                         const Vector ras = ra - position_[s];
@@ -131,20 +123,14 @@ WallForce WallForceSampler::sample(const ParticleSet& p, const WallForceTerms& t
                         WallForce& sum = sums[share_[s] - 1];
                         const scalar r = std::sqrt(r2);
                         const scalar dWdr = kernel_.dWdr(r);
-                        sum.pressure += (m * m * (pa + pOverRho2[s]) * dWdr / r) * ras;
+                        sum.pressure +=
+                            (m * m * (pa + pOverRho2[s]) * kernel_.gradientFactor(r)) * ras;
                         if (noSlip)
                             sum.viscous -= (viscousFactor * dWdr * r /
                                             ((p.density[a] + density[s]) * (r2 + terms.eta2))) *
                                            p.velocity[a];
                     }
-                }
-                int d = 0;
-                while (d < dim && k[d] == 1)
-                    k[d++] = -1;
-                if (d == dim)
-                    break;
-                ++k[d];
-            }
+                });
             if (friction && nearest < slots && share_[nearest] != 0)
             {
                 const Vector ut = p.velocity[a] - p.velocity[a].dot(normal) * normal;

@@ -23,9 +23,10 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
-# Spatial dimension of the build: the code is written for any dimension, the
-# tutorials and kernels are validated in 2D.
-set(ISPH_DIM 2 CACHE STRING "Spatial dimension (2 or 3)")
+# The programs run 2D and 3D cases (each holds both builds of the library:
+# src/CMakeLists.txt).  ISPH_DIM is the dimension the unit tests are built
+# for: 2 here, 3 in etc/test3D's build folder.
+set(ISPH_DIM 2 CACHE STRING "Dimension of the unit tests' build (2 or 3)")
 
 # Programs go to one bin/ folder: <source>/bin for the default Release build
 # (the README and the tutorials' Allrun scripts use it), <build>/bin otherwise

@@ -16,31 +16,47 @@
 #   dynamics        the projection's pieces and the scheme's models
 #   case            command line, controlDict, time directories, case output, settings
 #   driver          the time step around the projection (isphFoam, isphBenchmark)
+#
+# Every module is built twice, once a dimension: isph_<module> for 2D cases
+# (namespace isph, ISPH_DIM=2) and isph3_<module> for 3D cases (ISPH_DIM=3,
+# and the compile definition isph=isph3, which renames the namespace in
+# every translation unit built for 3D).  The code is dimension-generic with
+# the dimension a compile-time constant (core/Types.hpp): the sweeps stay
+# fixed-size Eigen arithmetic, and one program holds both builds without a
+# symbol in common.  isph_program (below) makes a program of the two.
 set(ISPH_MODULES "")
 function(isph_module name)
   cmake_parse_arguments(M "" "" "USES;LINKS;PRIVATE_LINKS" ${ARGN})
   file(GLOB sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/${name}/*.cpp")
-  add_library(isph_${name} STATIC ${sources})
-  target_include_directories(isph_${name} PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
-  target_compile_definitions(isph_${name} PUBLIC ISPH_DIM=${ISPH_DIM})
-  target_compile_options(isph_${name} PRIVATE ${ISPH_WARNINGS})
-  set(uses "")
-  foreach(u IN LISTS M_USES)
-    list(APPEND uses isph_${u})
+  foreach(variant isph isph3)
+    add_library(${variant}_${name} STATIC ${sources})
+    target_include_directories(${variant}_${name} PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
+    if(variant STREQUAL "isph")
+      target_compile_definitions(${variant}_${name} PUBLIC ISPH_DIM=2)
+    else()
+      target_compile_definitions(${variant}_${name} PUBLIC ISPH_DIM=3 isph=isph3)
+    endif()
+    target_compile_options(${variant}_${name} PRIVATE ${ISPH_WARNINGS})
+    set(uses "")
+    foreach(u IN LISTS M_USES)
+      list(APPEND uses ${variant}_${u})
+    endforeach()
+    target_link_libraries(${variant}_${name} PUBLIC ${uses} ${M_LINKS} PRIVATE ${M_PRIVATE_LINKS})
   endforeach()
-  target_link_libraries(isph_${name} PUBLIC ${uses} ${M_LINKS} PRIVATE ${M_PRIVATE_LINKS})
   set(ISPH_MODULES ${ISPH_MODULES} ${name} PARENT_SCOPE)
   set(ISPH_USES_${name} "${M_USES}" PARENT_SCOPE)
 endfunction()
 
 isph_module(core LINKS Eigen3::Eigen OpenMP::OpenMP_CXX)
 isph_module(dictionary USES core)
-target_compile_definitions(isph_dictionary PRIVATE ISPH_SOURCE_ETC_DIR="${PROJECT_SOURCE_DIR}/etc")
+foreach(variant isph isph3)
+  target_compile_definitions(${variant}_dictionary PRIVATE ISPH_SOURCE_ETC_DIR="${PROJECT_SOURCE_DIR}/etc")
+endforeach()
 isph_module(particles USES core)
 isph_module(kernels USES core dictionary)
 isph_module(neighbourhood USES core particles)
 isph_module(io USES core particles PRIVATE_LINKS ${VTK_LIBRARIES})
-vtk_module_autoinit(TARGETS isph_io MODULES ${VTK_LIBRARIES})
+vtk_module_autoinit(TARGETS isph_io isph3_io MODULES ${VTK_LIBRARIES})
 isph_module(postProcessing USES core particles kernels neighbourhood)
 isph_module(setup USES core dictionary particles kernels PRIVATE_LINKS GSL::gsl)
 isph_module(pressure USES core dictionary particles neighbourhood kernels
@@ -49,11 +65,43 @@ isph_module(dynamics USES core dictionary particles kernels neighbourhood pressu
 isph_module(case USES core dictionary particles kernels neighbourhood io postProcessing setup pressure dynamics)
 isph_module(driver USES core particles io pressure dynamics case)
 
-# libisph: every module, for the programs.
+# libisph: every module, for the programs; isph for 2D, isph3 for 3D.
 add_library(isph INTERFACE)
+add_library(isph3 INTERFACE)
 foreach(m IN LISTS ISPH_MODULES)
   target_link_libraries(isph INTERFACE isph_${m})
+  target_link_libraries(isph3 INTERFACE isph3_${m})
 endforeach()
+
+# isph_program(<name> DIMENSION_FROM setupDict|case SOURCES <files>...)
+# One program for 2D and 3D cases.  Its sources define
+# isph::programMain(argc, argv) in place of main(); they are compiled once
+# for each dimension, and a generated main() picks the one the case needs
+# (case/CaseDimension.hpp): from system/particleSetupDict's 'dimension'
+# (setupDict: particleSetup) or from the case's particle files (case: the
+# solver and the utilities that read them).
+function(isph_program name)
+  cmake_parse_arguments(P "" "DIMENSION_FROM" "SOURCES" ${ARGN})
+  if(P_DIMENSION_FROM STREQUAL "setupDict")
+    set(ISPH_DIMENSION_SOURCE "isph::DimensionSource::setupDict")
+  elseif(P_DIMENSION_FROM STREQUAL "case")
+    set(ISPH_DIMENSION_SOURCE "isph::DimensionSource::caseFiles")
+  else()
+    message(FATAL_ERROR "isph_program(${name}): DIMENSION_FROM must be setupDict or case")
+  endif()
+  foreach(variant isph isph3)
+    add_library(${name}_${variant} STATIC ${P_SOURCES})
+    target_link_libraries(${name}_${variant} PRIVATE ${variant})
+    target_compile_options(${name}_${variant} PRIVATE ${ISPH_WARNINGS})
+  endforeach()
+  set(ISPH_PROGRAM_NAME ${name})
+  configure_file("${PROJECT_SOURCE_DIR}/src/case/programMain.cpp.in"
+                 "${CMAKE_CURRENT_BINARY_DIR}/${name}Main.cpp" @ONLY)
+  add_executable(${name} "${CMAKE_CURRENT_BINARY_DIR}/${name}Main.cpp")
+  target_link_libraries(${name} PRIVATE ${name}_isph ${name}_isph3 isph)
+  target_compile_options(${name} PRIVATE ${ISPH_WARNINGS})
+  install(TARGETS ${name} RUNTIME DESTINATION bin)
+endfunction()
 
 # The declared uses, for the Layering test (tests/layering.cmake).
 set(layering "")

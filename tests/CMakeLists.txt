@@ -4,7 +4,12 @@
 include(GoogleTest)
 file(GLOB ISPH_UNIT_TESTS CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/unit/*.cpp")
 add_executable(unitTests ${ISPH_UNIT_TESTS})
-target_link_libraries(unitTests PRIVATE isph GTest::gtest GTest::gtest_main ${VTK_LIBRARIES})
+if(ISPH_DIM STREQUAL "3")
+  set(ISPH_UNIT_TEST_LIBRARY isph3)
+else()
+  set(ISPH_UNIT_TEST_LIBRARY isph)
+endif()
+target_link_libraries(unitTests PRIVATE ${ISPH_UNIT_TEST_LIBRARY} GTest::gtest GTest::gtest_main ${VTK_LIBRARIES})
 target_compile_definitions(unitTests PRIVATE
   ISPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}" ISPH_BIN_DIR="${ISPH_BIN_DIR}")
 set_target_properties(unitTests PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}")

@@ -7,6 +7,7 @@
 // gradient.  This file reads like the algorithm; the pieces are in
 // ProjectionStep, the operators in the library.
 #include "RunLog.hpp"
+#include "case/CaseDimension.hpp"
 
 #include "case/Application.hpp"
 #include "case/CaseLock.hpp"
@@ -58,7 +59,7 @@ void removeLeftTemporaries(const std::filesystem::path& caseDir)
 }
 } // namespace
 
-int main(int argc, char* argv[])
+int isph::programMain(int argc, char* argv[])
 {
     // The log is read while the run goes on (tail -f log.isphFoam) and after
     // a kill: stdio's full buffering of a file held back up to 4 kB and cut

@@ -91,14 +91,19 @@ volatile sig_atomic_t signalLockFd = -1;
 const int lockSignals[] = {SIGINT, SIGTERM, SIGHUP};
 bool handlerInstalled[3] = {false, false, false};
 
-extern "C" void removeLockAndEnd(int signal)
+// C linkage for sigaction, internal linkage so that the 2D and the 3D build of
+// this file (src/CMakeLists.txt) each have their own.
+extern "C"
 {
-    const int fd = signalLockFd;
-    if (fd >= 0 && sameFile(fd, signalLockPath))
-        ::unlink(signalLockPath);
-    // SA_RESETHAND restored the default action, and the signal is blocked
-    // while this handler runs: it ends the process as soon as we return.
-    ::raise(signal);
+    static void removeLockAndEnd(int signal)
+    {
+        const int fd = signalLockFd;
+        if (fd >= 0 && sameFile(fd, signalLockPath))
+            ::unlink(signalLockPath);
+        // SA_RESETHAND restored the default action, and the signal is blocked
+        // while this handler runs: it ends the process as soon as we return.
+        ::raise(signal);
+    }
 }
 
 void installHandlers(const std::filesystem::path& path, int fd)

@@ -219,9 +219,10 @@ vtkSmartPointer<vtkPolyData> toPolyData(const std::filesystem::path& file, const
     vtkFieldData* fd = poly->GetFieldData();
     fd->AddArray(fieldValue("TimeValue", data.time));
     fd->AddArray(fieldValue("spacing", particles.spacing));
+    fd->AddArray(fieldValue("dimension", dim));
     for (const auto& [name, value] : data.fieldScalars)
     {
-        if (name == "TimeValue" || name == "spacing")
+        if (name == "TimeValue" || name == "spacing" || name == "dimension")
         {
             throw FatalError("cannot write '" + file.string() + "': field data '" + name +
                              "' is reserved");
@@ -877,7 +878,11 @@ void writeParticleFile(const std::filesystem::path& file, const ParticleFile& da
     commitTemporary(temporary, file);
 }
 
-ParticleFile readParticleFile(const std::filesystem::path& file)
+namespace
+{
+// The file's polydata, read with every check of its structure and sizes; the
+// arrays are the caller's to check.
+vtkSmartPointer<vtkPolyData> readCheckedPolyData(const std::filesystem::path& file)
 {
     std::error_code ec;
     if (!std::filesystem::is_regular_file(file, ec))
@@ -930,12 +935,48 @@ ParticleFile readParticleFile(const std::filesystem::path& file)
     {
         throw readFailed("its sizes ask for more memory than there is");
     }
-    vtkPolyData* poly = reader->GetOutput();
+    vtkSmartPointer<vtkPolyData> poly = reader->GetOutput();
     if (collector->errors > 0 || poly == nullptr)
     {
         throw FatalError(
             "cannot read particle file '" + file.string() + "'" +
             (collector->messages.empty() ? std::string() : ": " + collector->messages));
+    }
+    return poly;
+}
+
+// Field data "dimension": 2 when absent (every file before 3D cases).
+int fileDimension(const std::filesystem::path& file, vtkFieldData* fd)
+{
+    if (fd == nullptr || fd->GetArray("dimension") == nullptr)
+        return 2;
+    const double value = fieldScalar(file, fd, "dimension");
+    if (value != 2 && value != 3)
+        throw FatalError("cannot read particle file '" + file.string() +
+                         "': field data 'dimension' is " + std::to_string(value) +
+                         ", expected 2 or 3");
+    return static_cast<int>(value);
+}
+} // namespace
+
+int particleFileDimension(const std::filesystem::path& file)
+{
+    const vtkSmartPointer<vtkPolyData> poly = readCheckedPolyData(file);
+    return fileDimension(file, poly->GetFieldData());
+}
+
+ParticleFile readParticleFile(const std::filesystem::path& file)
+{
+    const vtkSmartPointer<vtkPolyData> poly = readCheckedPolyData(file);
+    const int fileDim = fileDimension(file, poly->GetFieldData());
+    if (fileDim != dim)
+    {
+        throw FatalError(
+            "particle file '" + file.string() + "' holds a " + std::to_string(fileDim) +
+            "D case and this is the " + std::to_string(dim) +
+            "D build of the program: the case's " + "system/particleSetupDict says 'dimension " +
+            std::to_string(dim) + "' (or does not say 3) while its particles were made in " +
+            std::to_string(fileDim) + "D; run particleSetup again or correct " + "the keyword");
     }
 
     const vtkIdType n = poly->GetNumberOfPoints();
@@ -1045,7 +1086,7 @@ ParticleFile readParticleFile(const std::filesystem::path& file)
                 continue;
             }
             const std::string name = array->GetName();
-            if (name != "TimeValue" && name != "spacing")
+            if (name != "TimeValue" && name != "spacing" && name != "dimension")
             {
                 data.fieldScalars[name] = fieldScalar(file, fd, name.c_str());
             }

@@ -1,7 +1,8 @@
 #pragma once
 // VTK XML polydata (.vtp) particle files: one point and one vertex cell per
 // particle, fields as point data, the time as field data "TimeValue", the
-// initial spacing as field data "spacing".  Every write is atomic.
+// initial spacing as field data "spacing", the case's dimension (2 or 3) as
+// field data "dimension".  Every write is atomic.
 #include "particles/ParticleSet.hpp"
 
 #include <filesystem>
@@ -37,7 +38,13 @@ void writeParticleFile(const std::filesystem::path& file, const ParticleFile& da
 
 // Reads a file written by writeParticleFile (or edited in ParaView as long as
 // the arrays are there); FatalError naming the file and the missing/odd array.
+// A file of the other dimension than the build's is a FatalError saying so
+// (a file without "dimension" is 2D).
 ParticleFile readParticleFile(const std::filesystem::path& file);
+
+// The file's dimension, 2 or 3 (field data "dimension"; 2 without it), for
+// choosing the build that reads it (case/CaseDimension.hpp).
+int particleFileDimension(const std::filesystem::path& file);
 
 // The case's time-series index: "<caseDir>/particles.vtp.series" (the JSON
 // format ParaView 5.5+ opens as one animated source) and "<caseDir>/particles.pvd",

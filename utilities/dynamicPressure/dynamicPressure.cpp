@@ -7,6 +7,7 @@
 //   postProcessing/dynamicPressure/summary.dat: one line per time.
 #include "postProcessing/DynamicPressure.hpp"
 #include "case/Application.hpp"
+#include "case/CaseDimension.hpp"
 #include "case/CommandLine.hpp"
 #include "case/PostProcessingSettings.hpp"
 #include "core/AtomicFile.hpp"
@@ -38,7 +39,7 @@ WriteFormat caseWriteFormat(const std::filesystem::path& caseDir)
 
 } // namespace
 
-int main(int argc, char* argv[])
+int isph::programMain(int argc, char* argv[])
 {
     CommandLine args("dynamicPressure",
                      "Splits the pressure of each selected time into hydrostatic and dynamic "

@@ -3,6 +3,7 @@
 // (h/dx, for the number of dummy layers), constant/physicalProperties (rho)
 // and constant/g (for the hydrostatic pressure).  The geometry work is in
 // libisph's setup/ module; this program only reads, writes and reports.
+#include "case/CaseDimension.hpp"
 #include "case/CommandLine.hpp"
 #include "core/FatalError.hpp"
 #include "dictionary/Dictionary.hpp"
@@ -76,7 +77,7 @@ void printSummary(std::ostream& out, const ParticleSet& particles, const Particl
 }
 } // namespace
 
-int main(int argc, char* argv[])
+int isph::programMain(int argc, char* argv[])
 {
     try
     {

@@ -2,6 +2,7 @@
 // gnuplot, spreadsheets and quick checks without ParaView.
 //   postProcessing/particlesToCsv/<time>.csv: id,type,x,y[,z],Ux,Uy[,Uz],p,rho,freeSurface[,extras]
 #include "case/Application.hpp"
+#include "case/CaseDimension.hpp"
 #include "case/CommandLine.hpp"
 #include "core/AtomicFile.hpp"
 #include "io/ParticleFile.hpp"
@@ -11,7 +12,7 @@
 
 using namespace isph;
 
-int main(int argc, char* argv[])
+int isph::programMain(int argc, char* argv[])
 {
     CommandLine args("particlesToCsv", "Writes the particles of each selected time as a CSV table "
                                        "under postProcessing/particlesToCsv/.");

@@ -1,4 +1,1 @@
-add_executable(sampleLeadingEdge sampleLeadingEdge.cpp)
-target_link_libraries(sampleLeadingEdge PRIVATE isph)
-target_compile_options(sampleLeadingEdge PRIVATE ${ISPH_WARNINGS})
-install(TARGETS sampleLeadingEdge RUNTIME DESTINATION bin)
+isph_program(sampleLeadingEdge DIMENSION_FROM case SOURCES sampleLeadingEdge.cpp)

@@ -7,6 +7,7 @@
 // The comparison is always made in Martin & Moyce's normalisation
 // T = n t sqrt(g/a), without any time shift.
 #include "case/Application.hpp"
+#include "case/CaseDimension.hpp"
 #include "case/CommandLine.hpp"
 #include "case/PostProcessingSettings.hpp"
 #include "core/AtomicFile.hpp"
@@ -59,7 +60,7 @@ void printStatistics(std::ostream& out, const std::string& label, const ErrorSta
 
 } // namespace
 
-int main(int argc, char* argv[])
+int isph::programMain(int argc, char* argv[])
 {
     CommandLine args("sampleLeadingEdge",
                      "Finds the surge front (largest x of the fluid's main body) of each selected "

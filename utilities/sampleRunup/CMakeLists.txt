@@ -1,4 +1,1 @@
-add_executable(sampleRunup sampleRunup.cpp)
-target_link_libraries(sampleRunup PRIVATE isph)
-target_compile_options(sampleRunup PRIVATE ${ISPH_WARNINGS})
-install(TARGETS sampleRunup RUNTIME DESTINATION bin)
+isph_program(sampleRunup DIMENSION_FROM case SOURCES sampleRunup.cpp)

@@ -12,6 +12,7 @@
 //   depth 0.21; stillWaterLevel 0; xOrigin 0; minNeighbours 4; radius (2h);
 //   referenceRunup 0.45;   // R/d to compare the maximum with (optional)
 #include "case/Application.hpp"
+#include "case/CaseDimension.hpp"
 #include "case/CommandLine.hpp"
 #include "case/PostProcessingSettings.hpp"
 #include "core/AtomicFile.hpp"
@@ -30,7 +31,7 @@ namespace
 const char* const dictFile = "system/sampleRunupDict";
 }
 
-int main(int argc, char* argv[])
+int isph::programMain(int argc, char* argv[])
 {
     CommandLine args("sampleRunup",
                      "Finds the shoreline (the most landward fluid particle with at least "

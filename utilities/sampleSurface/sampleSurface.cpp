@@ -13,6 +13,7 @@
 //   references { any { time 0.2; file "validation/eta_0.2.csv"; } }   // CSV X,E
 //     (columns named x and eta, or xColumn and etaColumn, e.g. x_over_d)
 #include "case/Application.hpp"
+#include "case/CaseDimension.hpp"
 #include "case/CommandLine.hpp"
 #include "case/PostProcessingSettings.hpp"
 #include "core/AtomicFile.hpp"
@@ -94,7 +95,7 @@ std::vector<Reference> readReferences(const UtilitySettings& settings,
 
 } // namespace
 
-int main(int argc, char* argv[])
+int isph::programMain(int argc, char* argv[])
 {
     CommandLine args("sampleSurface",
                      "Samples the free surface eta(x) at the stations of "

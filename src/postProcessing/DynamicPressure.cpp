@@ -14,7 +14,7 @@ PressureDecomposition decomposePressure(const ParticleSet& particles, scalar rho
 {
     if (!(rho > 0) || !(g > 0))
         throw FatalError("dynamic pressure: rho and g must be positive");
-    constexpr int vertical = dim - 1;
+    constexpr int vertical = 1; // y, in 2D and 3D
     const std::size_t n = particles.size();
     PressureDecomposition d;
     d.eta = surfaceElevation(particles, options);

@@ -35,7 +35,10 @@
 // be larger than dx, while an air gap the kernel cannot bridge is one the
 // pressure equation also sees as a free surface.
 //
-// 2D: x is the horizontal coordinate (index 0), y the vertical (index dim-1).
+// y is the vertical (index 1) in 2D and in 3D.  In 3D a column is the
+// square |x - x0| <= w/2, |z - z0| <= w/2 instead of a strip: eta of a
+// particle is that of its own (x, z), and a station of a profile is a point
+// (x, z) (SurfaceProfile.hpp).
 #include "particles/ParticleSet.hpp"
 
 #include <cstddef>
@@ -50,34 +53,51 @@ struct ColumnOptions
     scalar columnWidth = 0;   // w, the strip width (2 dx in the utilities)
     scalar maxGap = 0;        // largest vertical gap inside one column
     scalar surfaceOffset = 0; // added to the top particle's centre to give eta
+    scalar stationZ = 0;      // 3D: the z of a profile's stations (a line along x)
 };
 
-// The fluid particles binned in vertical strips of width w and sorted by
-// height, for column walks that visit only the particles of the strip.
+// The fluid particles binned in vertical columns of width w (strips in 2D,
+// squares in 3D) and sorted by height, for column walks that visit only the
+// particles of the column.
 class FluidColumns
 {
 public:
+    static constexpr int verticalAxis = 1;
+    static constexpr int horizontalDims = dim - 1;
+    // x, then z in 3D.
+    static constexpr int horizontalAxis(int k) { return k == 0 ? 0 : 2; }
+    using Footprint = Eigen::Matrix<scalar, horizontalDims, 1>;
+
     FluidColumns(const ParticleSet& particles, scalar columnWidth);
 
-    // The y of the top particle of the column above (x0, y0) (the walk
-    // above, starting at height y0 itself); NaN when the first fluid
-    // particle at or above y0 in the strip is more than maxGap above y0,
-    // or there is none.
-    scalar connectedTop(scalar x0, scalar y0, scalar maxGap) const;
+    // The y of the top particle of the column above `base` (its x, and z in
+    // 3D; the walk starts at its height y itself); NaN when the first fluid
+    // particle at or above it in the column is more than maxGap above it, or
+    // there is none.
+    scalar connectedTop(const Vector& base, scalar maxGap) const;
 
-    // The lowest fluid particle's y in the strip around x0; NaN if none.
-    scalar lowest(scalar x0) const;
+    // The lowest fluid particle's y in the column around base's x (and z);
+    // NaN if none.  base's y is not used.
+    scalar lowest(const Vector& base) const;
 
     scalar width() const { return width_; }
 
 private:
-    // The bins overlapping [x0 - w/2, x0 + w/2], clipped to the grid.
-    std::pair<long, long> binRange(scalar x0) const;
+    struct Entry
+    {
+        scalar height;
+        Footprint footprint;
+    };
+    static Footprint footprint(const Vector& r);
+    // The bins overlapping the column around f0, clipped to the grid.
+    std::vector<std::size_t> binsAround(const Footprint& f0) const;
+    bool inside(const Entry& e, const Footprint& f0) const;
 
     scalar width_ = 0;
-    scalar xMin_ = 0;
-    // Per bin, (y, x) of its fluid particles sorted by y.
-    std::vector<std::vector<std::pair<scalar, scalar>>> bins_;
+    Footprint min_ = Footprint::Zero();
+    long count_[2] = {0, 0}; // bins along each horizontal axis
+    // Per bin (x fastest), its fluid particles sorted by height.
+    std::vector<std::vector<Entry>> bins_;
 };
 
 // eta of every particle (NaN where undefined):

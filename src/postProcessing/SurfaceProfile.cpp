@@ -18,9 +18,13 @@ std::vector<scalar> surfaceProfile(const ParticleSet& particles,
     eta.reserve(stations.size());
     for (const scalar x : stations)
     {
-        const scalar bottom = columns.lowest(x);
-        const scalar top =
-            std::isnan(bottom) ? bottom : columns.connectedTop(x, bottom, options.maxGap);
+        Vector base = Vector::Zero();
+        base[0] = x;
+        if constexpr (dim == 3)
+            base[2] = options.stationZ;
+        const scalar bottom = columns.lowest(base);
+        base[FluidColumns::verticalAxis] = bottom;
+        const scalar top = std::isnan(bottom) ? bottom : columns.connectedTop(base, options.maxGap);
         eta.push_back(std::isnan(top) ? top : top + options.surfaceOffset);
     }
     return eta;

@@ -167,9 +167,11 @@ TEST(SurfaceElevation, SpreadingColumnNeedsATwoParticleStrip)
     // here (x is exact); shifted half a lattice column it holds nothing,
     // which is what happens to stations and to jittered particles.
     const FluidColumns narrow(p, dx);
-    EXPECT_TRUE(std::isnan(narrow.connectedTop(0.5 * sx + 0.75 * dx, 0, 2.6 * dx)));
+    Vector base = Vector::Zero();
+    base[0] = 0.5 * sx + 0.75 * dx;
+    EXPECT_TRUE(std::isnan(narrow.connectedTop(base, 2.6 * dx)));
     const FluidColumns wide(p, 2 * dx);
-    EXPECT_NEAR(wide.connectedTop(0.5 * sx + 0.75 * dx, 0, 2.6 * dx), top, 1e-12);
+    EXPECT_NEAR(wide.connectedTop(base, 2.6 * dx), top, 1e-12);
 }
 
 TEST(SurfaceElevation, AnAirGapEndsTheColumn)

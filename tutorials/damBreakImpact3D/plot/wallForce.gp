@@ -1,0 +1,31 @@
+# The force of the water on the downstream wall against t sqrt(g/H), from
+# the run's forces function object (postProcessing/downstreamWallForce/0/
+# force.dat, written every step): the normal (x) force, total and pressure
+# part, and the force along the wall (y), total and viscous part, in
+# rho g H^2 (N per metre of width over rho g H^2; rho and H of the case,
+# 998 kg/m^3 and 0.3 m).  A restart's rows (under its own start time) are
+# not drawn.
+#   gnuplot -e "term='pngcairo'; label='H/dx = 40'" plot/wallForce.gp
+if (!exists("term")) term = "png"
+if (!exists("label")) label = "isphFoam"
+rho = 998.0
+g = 9.81
+H = 0.3
+T = sqrt(H / g)
+F = rho * g * H * H
+file = "postProcessing/downstreamWallForce/0/force.dat"
+set terminal term size 900,800
+set output "postProcessing/wallForce.png"
+set multiplot layout 2,1
+set xrange [0:7]
+set xlabel "t (g/H)^{1/2}"
+set ylabel "F / (rho g H^2)"
+set key top left
+# Columns: time, total_x, total_y, pressure_x, pressure_y, viscous_x, viscous_y.
+set title sprintf("Downstream wall, normal force (x), per unit width: %s", label)
+plot file using ($1 / T):($2 / F) with lines lw 1 title "total", \
+     file using ($1 / T):($4 / F) with lines lw 1 dt 2 title "pressure"
+set title "Along the wall (y): the viscous (shear) force, and the total"
+plot file using ($1 / T):($3 / F) with lines lw 1 title "total", \
+     file using ($1 / T):($7 / F) with lines lw 1 title "viscous"
+unset multiplot

@@ -1,0 +1,199 @@
+#!/usr/bin/env python3
+"""The wall pressure of damBreakImpact against Lobovsky et al. (2014).
+
+Reads the probes the run wrote every step (postProcessing/wallProbes/<start>/p,
+restarts joined, a later start replacing an earlier one's rows from its start
+on) and the experiment's sensors (validation/lobovsky2014_P{1,3,4}.csv:
+t sqrt(g/H), p/(rho g H)), and prints per sensor:
+
+  arrival   the first T = t sqrt(g/H) at which p/(rho g H) reaches 0.2,
+            linearly interpolated between samples (the surge reaching the wall)
+  plateau   the time-weighted mean of |p - p_exp|/(rho g H) over 3 <= T <= 5.5,
+            p_exp interpolated linearly at each sample time (the water piled
+            against the wall)
+  second    the onset of the second rise: the first T >= 5 at which p/(rho g H)
+            is 0.15 above its lowest value since T = 5 (the overturning jet
+            falling back, near 5.9 in the experiment)
+  jumps     the median and 99th percentile of |p_n - p_(n-1)|/(rho g H) over the
+            steps from the sensor's arrival to the end (step-to-step noise)
+
+  wallPressure.py CASE_DIR [--check all|arrival|plateau|second|noise] [--csv FILE]
+The bounds (issue #15's targets): arrival at P1 within 0.1 of the
+experiment's; plateau error at P3 and P4 at most 0.08; second rise within 0.3
+of the experiment's at every sensor; jumps: median at most 0.005 and 99th
+percentile at most 0.05 at every sensor.  --check exits 1 and names each
+bound that is missed.
+--csv writes T and p/(rho g H) of every sensor (for the figure).
+"""
+import argparse
+import bisect
+import math
+import os
+import re
+import sys
+
+H = 0.3
+G = 9.81
+SENSORS = ["P1", "P3", "P4"]  # the probes' order in system/controlDict
+
+
+def read_probes(case):
+    root = os.path.join(case, "postProcessing", "wallProbes")
+    starts = []
+    for name in os.listdir(root):
+        if re.fullmatch(r"[-+]?[0-9]*\.?[0-9]+([eE][-+]?[0-9]+)?", name) and \
+                os.path.isfile(os.path.join(root, name, "p")):
+            starts.append((float(name), os.path.join(root, name, "p")))
+    starts.sort()
+    t, rows = [], []
+    for start, path in starts:
+        while t and t[-1] >= start - 1e-12:
+            t.pop()
+            rows.pop()
+        with open(path) as f:
+            for line in f:
+                if line.startswith("#") or not line.strip():
+                    continue
+                v = [float(x) for x in line.split()]
+                t.append(v[0])
+                rows.append(v[1:])
+    return t, rows
+
+
+def read_density(case):
+    with open(os.path.join(case, "constant", "physicalProperties")) as f:
+        m = re.search(r"(?m)^\s*rho\s+(?:\[[^\]]*\]\s*)?([-+0-9.eE]+)\s*;", f.read())
+    return float(m.group(1))
+
+
+def read_experiment(case, sensor):
+    T, p = [], []
+    with open(os.path.join(case, "validation", "lobovsky2014_%s.csv" % sensor)) as f:
+        next(f)
+        for line in f:
+            a, b = line.strip().split(",")
+            T.append(float(a))
+            p.append(float(b))
+    return T, p
+
+
+def interpolate(T, p, x):
+    if x <= T[0]:
+        return p[0]
+    if x >= T[-1]:
+        return p[-1]
+    k = bisect.bisect_right(T, x)
+    t0, t1 = T[k - 1], T[k]
+    if t1 == t0:
+        return p[k]
+    return p[k - 1] + (p[k] - p[k - 1]) * (x - t0) / (t1 - t0)
+
+
+def arrival(T, p, level=0.2):
+    for k in range(1, len(T)):
+        if p[k] >= level > p[k - 1]:
+            return T[k - 1] + (T[k] - T[k - 1]) * (level - p[k - 1]) / (p[k] - p[k - 1]) \
+                if p[k] != p[k - 1] else T[k]
+        if p[k] >= level and k == 1 and p[0] >= level:
+            return T[0]
+    return float("nan")
+
+
+def second_rise(T, p, start=5.0, rise=0.15):
+    low = math.inf
+    for x, v in zip(T, p):
+        if x < start:
+            continue
+        low = min(low, v)
+        if v >= low + rise:
+            return x
+    return float("nan")
+
+
+def plateau_error(T, p, Te, pe, lo=3.0, hi=5.5):
+    total = weight = 0.0
+    for k in range(1, len(T)):
+        a, b = max(T[k - 1], lo), min(T[k], hi)
+        if b <= a:
+            continue
+        e0 = abs(p[k - 1] - interpolate(Te, pe, T[k - 1]))
+        e1 = abs(p[k] - interpolate(Te, pe, T[k]))
+        total += 0.5 * (e0 + e1) * (T[k] - T[k - 1]) * (b - a) / (T[k] - T[k - 1])
+        weight += b - a
+    return total / weight if weight > 0 else float("nan")
+
+
+def percentile(values, q):
+    if not values:
+        return float("nan")
+    s = sorted(values)
+    x = q * (len(s) - 1)
+    k = int(math.floor(x))
+    return s[k] if k + 1 >= len(s) else s[k] + (s[k + 1] - s[k]) * (x - k)
+
+
+def measure(case):
+    t, rows = read_probes(case)
+    rho = read_density(case)
+    scale = 1 / math.sqrt(H / G)
+    T = [x * scale for x in t]
+    out = {}
+    for i, name in enumerate(SENSORS):
+        p = [r[i] / (rho * G * H) for r in rows]
+        Te, pe = read_experiment(case, name)
+        a = arrival(T, p)
+        jumps = [abs(p[k] - p[k - 1]) for k in range(1, len(p)) if not T[k] < a]
+        out[name] = {
+            "arrival": a, "arrivalExp": arrival(Te, pe),
+            "plateau": plateau_error(T, p, Te, pe),
+            "second": second_rise(T, p), "secondExp": second_rise(Te, pe),
+            "jumpMedian": percentile(jumps, 0.5), "jump99": percentile(jumps, 0.99),
+            "steps": len(jumps), "T": T, "p": p,
+        }
+    return out
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("case")
+    ap.add_argument("--check", choices=["all", "arrival", "plateau", "second", "noise"])
+    ap.add_argument("--csv")
+    a = ap.parse_args()
+    m = measure(a.case)
+    print("sensor  arrival (exp)   plateau |p-p_exp|  second rise (exp)  jumps median / 99%  steps")
+    for s in SENSORS:
+        r = m[s]
+        print("%-6s  %5.3f (%5.3f)   %8.4f           %5.3f (%5.3f)      %.4f / %.4f     %d" % (
+            s, r["arrival"], r["arrivalExp"], r["plateau"], r["second"], r["secondExp"],
+            r["jumpMedian"], r["jump99"], r["steps"]))
+    if a.csv:
+        with open(a.csv, "w") as f:
+            f.write("# T p1 p3 p4 (p/(rho g H))\n")
+            for k, x in enumerate(m["P1"]["T"]):
+                f.write("%.6f %.6f %.6f %.6f\n" % (x, m["P1"]["p"][k], m["P3"]["p"][k],
+                                                   m["P4"]["p"][k]))
+    if not a.check:
+        return 0
+    missed = []
+    want = lambda name: a.check in ("all", name)
+    d = abs(m["P1"]["arrival"] - m["P1"]["arrivalExp"])
+    if want("arrival") and not d <= 0.1:
+        missed.append("arrival at P1 %.3f from the experiment's (bound 0.1)" % d)
+    for s in ("P3", "P4"):
+        if want("plateau") and not m[s]["plateau"] <= 0.08:
+            missed.append("plateau error at %s %.4f (bound 0.08)" % (s, m[s]["plateau"]))
+    for s in SENSORS:
+        d = abs(m[s]["second"] - m[s]["secondExp"])
+        if want("second") and not d <= 0.3:
+            missed.append("second rise at %s %.3f from the experiment's (bound 0.3)" % (s, d))
+        if want("noise") and not m[s]["jumpMedian"] <= 0.005:
+            missed.append("median step jump at %s %.4f (bound 0.005)" % (s, m[s]["jumpMedian"]))
+        if want("noise") and not m[s]["jump99"] <= 0.05:
+            missed.append("99th-percentile step jump at %s %.4f (bound 0.05)" % (s, m[s]["jump99"]))
+    for x in missed:
+        print("MISSED: " + x)
+    return 1 if missed else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

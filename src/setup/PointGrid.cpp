@@ -7,7 +7,7 @@
 namespace isph
 {
 
-PointGrid::PointGrid(double cellSize) : cellSize_(cellSize)
+template <int N> PointGridN<N>::PointGridN(double cellSize) : cellSize_(cellSize)
 {
     if (!(cellSize > 0))
     {
@@ -15,44 +15,57 @@ PointGrid::PointGrid(double cellSize) : cellSize_(cellSize)
     }
 }
 
-std::size_t PointGrid::CellHash::operator()(const CellKey& key) const
+template <int N> std::size_t PointGridN<N>::CellHash::operator()(const CellKey& key) const
 {
-    // Unsigned arithmetic (no overflow), odd multipliers mixing both indices.
-    const auto i = static_cast<std::uint64_t>(key.i);
-    const auto j = static_cast<std::uint64_t>(key.j);
-    const std::uint64_t h = i * 0x9E3779B97F4A7C15ULL ^ (j + 0x632BE59BD9B4E019ULL + (i << 6));
-    return static_cast<std::size_t>(h ^ (h >> 29));
+    // Unsigned arithmetic (no overflow), odd multipliers mixing all indices.
+    std::uint64_t h = 0x632BE59BD9B4E019ULL;
+    for (const long index : key)
+    {
+        const auto i = static_cast<std::uint64_t>(index);
+        h = (h ^ i) * 0x9E3779B97F4A7C15ULL;
+        h ^= h >> 29;
+    }
+    return static_cast<std::size_t>(h);
 }
 
-long PointGrid::cellIndex(double x) const
+template <int N> typename PointGridN<N>::CellKey PointGridN<N>::cellOf(const Point& p) const
 {
-    return static_cast<long>(std::floor(x / cellSize_));
+    CellKey key;
+    for (int d = 0; d < N; ++d)
+    {
+        key[d] = static_cast<long>(std::floor(p[d] / cellSize_));
+    }
+    return key;
 }
 
-std::size_t PointGrid::add(const Point2& p)
+template <int N> std::size_t PointGridN<N>::add(const Point& p)
 {
     points_.push_back(p);
-    cells_[CellKey{cellIndex(p.x()), cellIndex(p.y())}].push_back(points_.size() - 1);
+    cells_[cellOf(p)].push_back(points_.size() - 1);
     return points_.size() - 1;
 }
 
-std::optional<std::size_t> PointGrid::nearestWithin(const Point2& p, double radius) const
+template <int N>
+std::optional<std::size_t> PointGridN<N>::nearestWithin(const Point& p, double radius) const
 {
     const long reach = static_cast<long>(std::ceil(radius / cellSize_));
-    const long ci = cellIndex(p.x());
-    const long cj = cellIndex(p.y());
+    const CellKey centre = cellOf(p);
     std::optional<std::size_t> best;
     double bestDistance = radius;
-    for (long i = ci - reach; i <= ci + reach; ++i)
+    // The (2 reach + 1)^N cells round p's, the first index outermost (in 2D
+    // i then j, as the grid always walked them: the first of equally near
+    // points wins).
+    CellKey cell;
+    for (int d = 0; d < N; ++d)
     {
-        for (long j = cj - reach; j <= cj + reach; ++j)
+        cell[d] = centre[d] - reach;
+    }
+    while (true)
+    {
+        const auto found = cells_.find(cell);
+        if (found != cells_.end())
         {
-            const auto cell = cells_.find(CellKey{i, j});
-            if (cell == cells_.end())
-            {
-                continue;
-            }
-            for (const std::size_t k : cell->second)
+            for (const std::size_t k : found->second)
             {
                 const double distance = (points_[k] - p).norm();
                 if (distance < bestDistance)
@@ -62,16 +75,27 @@ std::optional<std::size_t> PointGrid::nearestWithin(const Point2& p, double radi
                 }
             }
         }
+        int d = N - 1;
+        while (d >= 0 && cell[d] == centre[d] + reach)
+        {
+            cell[d] = centre[d] - reach;
+            --d;
+        }
+        if (d < 0)
+        {
+            break;
+        }
+        ++cell[d];
     }
     return best;
 }
 
-bool PointGrid::anyWithin(const Point2& p, double radius) const
+template <int N> bool PointGridN<N>::anyWithin(const Point& p, double radius) const
 {
     return nearestWithin(p, radius).has_value();
 }
 
-std::size_t PointGrid::nearest(const Point2& p) const
+template <int N> std::size_t PointGridN<N>::nearest(const Point& p) const
 {
     if (points_.empty())
     {
@@ -90,5 +114,8 @@ std::size_t PointGrid::nearest(const Point2& p) const
     }
     return 0;
 }
+
+template class PointGridN<2>;
+template class PointGridN<3>;
 
 } // namespace isph

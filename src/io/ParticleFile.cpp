@@ -2,6 +2,7 @@
 
 #include "core/AtomicFile.hpp"
 #include "core/FatalError.hpp"
+#include "io/VtkMessageCollector.hpp"
 
 #include <vtkCellArray.h>
 #include <vtkCommand.h>
@@ -50,44 +51,6 @@ const std::set<std::string>& standardArrayNames()
     static const std::set<std::string> names{"U",  "p",      "rho",        "type",
                                              "id", "wallId", "freeSurface"};
     return names;
-}
-
-// Collects VTK's error and warning messages instead of letting them go to the
-// terminal, so that they end up in the FatalError.
-class MessageCollector : public vtkCommand
-{
-public:
-    static MessageCollector* New() { return new MessageCollector; }
-
-    void Execute(vtkObject*, unsigned long event, void* callData) override
-    {
-        if (event == vtkCommand::ErrorEvent)
-        {
-            ++errors;
-        }
-        if (callData != nullptr)
-        {
-            std::string message(static_cast<const char*>(callData));
-            while (!message.empty() && (message.back() == '\n' || message.back() == ' '))
-            {
-                message.pop_back();
-            }
-            if (!messages.empty())
-            {
-                messages += "; ";
-            }
-            messages += message;
-        }
-    }
-
-    int errors = 0;
-    std::string messages;
-};
-
-void observe(vtkObject* object, MessageCollector* collector)
-{
-    object->AddObserver(vtkCommand::ErrorEvent, collector);
-    object->AddObserver(vtkCommand::WarningEvent, collector);
 }
 
 vtkSmartPointer<vtkDoubleArray> doubleArray(const char* name, const std::vector<double>& values)
@@ -844,7 +807,7 @@ void writeParticleFile(const std::filesystem::path& file, const ParticleFile& da
     }
 
     const auto temporary = temporaryPathFor(file);
-    vtkNew<MessageCollector> collector;
+    vtkNew<VtkMessageCollector> collector;
     vtkNew<vtkXMLPolyDataWriter> writer;
     observe(writer, collector);
     writer->SetFileName(temporary.string().c_str());
@@ -887,7 +850,7 @@ ParticleFile readParticleFile(const std::filesystem::path& file)
             "': " + (std::filesystem::exists(file, ec) ? "not a regular file" : "no such file"));
     }
 
-    vtkNew<MessageCollector> collector;
+    vtkNew<VtkMessageCollector> collector;
     vtkNew<vtkXMLPolyDataReader> reader;
     observe(reader, collector);
     reader->SetReaderErrorObserver(collector);
@@ -909,7 +872,7 @@ ParticleFile readParticleFile(const std::filesystem::path& file)
         // reads arrays already while it gathers its information (field data
         // such as TimeValue), so the check comes before the reader runs.
         {
-            vtkNew<MessageCollector> ignored; // the reader reports the same
+            vtkNew<VtkMessageCollector> ignored; // the reader reports the same
             vtkNew<vtkXMLDataParser> parser;
             observe(parser, ignored);
             std::ifstream xml(file, std::ios::binary);

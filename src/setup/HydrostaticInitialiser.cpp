@@ -2,10 +2,14 @@
 
 #include "core/FatalError.hpp"
 
+#include <Eigen/Geometry>
+
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <functional>
 #include <map>
+#include <utility>
 #include <vector>
 
 namespace isph
@@ -13,6 +17,10 @@ namespace isph
 
 namespace
 {
+// A column of fluid one spacing wide (2D: second index 0) or one spacing
+// square (3D), by its cells' indices across gravity.
+using Column = std::pair<long, long>;
+
 // A contiguous run of fluid in one column, between bottom and its free surface.
 struct WaterRun
 {
@@ -37,12 +45,38 @@ void initialiseHydrostaticPressure(ParticleSet& particles, const Vector& gravity
     }
     const Vector up = -gravity / g;
     const auto height = [&](const Vector& r) { return r.dot(up); };
-    // The coordinate across gravity (2D): r x up.
-    const auto across = [&](const Vector& r) { return r[0] * up[1] - r[1] * up[0]; };
-    const auto columnOf = [&](const Vector& r)
-    { return static_cast<long>(std::floor(across(r) / dx)); };
+    // The coordinates across gravity: in 2D r x up; in 3D along two
+    // directions square to up, x and z when gravity is along -y.
+    Vector acrossFirst = Vector::Zero();
+    Vector acrossSecond = Vector::Zero();
+    if constexpr (dim == 3)
+    {
+        Vector x = Vector::Zero();
+        x[0] = 1;
+        if (std::abs(up[0]) > 0.9) // gravity along x: start from z instead
+        {
+            x = Vector::Zero();
+            x[2] = 1;
+        }
+        acrossFirst = (x - x.dot(up) * up).normalized();
+        Eigen::Vector3d second = Eigen::Vector3d(acrossFirst[0], acrossFirst[1], acrossFirst[2])
+                                     .cross(Eigen::Vector3d(up[0], up[1], up[2]));
+        for (int d = 0; d < dim; ++d)
+        {
+            acrossSecond[d] = second[d];
+        }
+    }
+    const auto cell = [&](scalar across) { return static_cast<long>(std::floor(across / dx)); };
+    const auto columnOf = [&](const Vector& r) -> Column
+    {
+        if constexpr (dim == 2)
+        {
+            return {cell(r[0] * up[1] - r[1] * up[0]), 0};
+        }
+        return {cell(r.dot(acrossFirst)), cell(r.dot(acrossSecond))};
+    };
 
-    std::map<long, std::vector<scalar>> fluidHeights;
+    std::map<Column, std::vector<scalar>> fluidHeights;
     for (std::size_t i = 0; i < particles.size(); ++i)
     {
         if (isFluid(particles.type[i]))
@@ -50,7 +84,7 @@ void initialiseHydrostaticPressure(ParticleSet& particles, const Vector& gravity
             fluidHeights[columnOf(particles.position[i])].push_back(height(particles.position[i]));
         }
     }
-    std::map<long, std::vector<WaterRun>> columns; // runs from the lowest up
+    std::map<Column, std::vector<WaterRun>> columns; // runs from the lowest up
     for (auto& [column, z] : fluidHeights)
     {
         std::sort(z.begin(), z.end());
@@ -73,7 +107,7 @@ void initialiseHydrostaticPressure(ParticleSet& particles, const Vector& gravity
     {
         const Vector& r = particles.position[i];
         const scalar z = height(r);
-        const long column = columnOf(r);
+        const Column column = columnOf(r);
         if (isFluid(particles.type[i]))
         {
             for (const WaterRun& run : columns[column])
@@ -85,17 +119,26 @@ void initialiseHydrostaticPressure(ParticleSet& particles, const Vector& gravity
             }
             continue;
         }
-        // The nearest wet column: this one, then one step either side, ...
+        // The nearest wet column: this one, then the ring of columns one
+        // step away (2D: either side), ...
         const std::vector<WaterRun>* runs = nullptr;
         for (long offset = 0; offset <= lateralColumns && !runs; ++offset)
         {
-            for (const long c : {column - offset, column + offset})
+            const long sideways = dim == 3 ? offset : 0;
+            for (long a = -offset; a <= offset && !runs; ++a)
             {
-                const auto found = columns.find(c);
-                if (found != columns.end())
+                for (long b = -sideways; b <= sideways; ++b)
                 {
-                    runs = &found->second;
-                    break;
+                    if (std::max(std::abs(a), std::abs(b)) != offset)
+                    {
+                        continue;
+                    }
+                    const auto found = columns.find({column.first + a, column.second + b});
+                    if (found != columns.end())
+                    {
+                        runs = &found->second;
+                        break;
+                    }
                 }
             }
         }

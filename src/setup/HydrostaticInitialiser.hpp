@@ -13,7 +13,8 @@
 namespace isph
 {
 
-// Sets particles.pressure of every particle (2D: columns across gravity).
+// Sets particles.pressure of every particle (columns across gravity: 2D one
+// spacing wide, 3D one spacing square, along x and z when gravity is along -y).
 // reach: how far (laterally, and below a run of water) a solid particle may
 // be from the water and still feel it; e.g. (dummy layers + 2) dx.
 void initialiseHydrostaticPressure(ParticleSet& particles, const Vector& gravity, scalar density,

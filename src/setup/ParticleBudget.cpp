@@ -1,7 +1,9 @@
 #include "setup/ParticleBudget.hpp"
 
 #include "core/FatalError.hpp"
+#include "setup/Solid3D.hpp"
 #include "setup/SolitaryWave.hpp"
+#include "setup/TriangleMeshGeometry.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -97,6 +99,42 @@ double wallMeasure(const WallSpec& wall)
     return length;
 }
 
+// A 3D shape's volume (fluid) and surface area (walls; a tank's floor and
+// four sides).
+double volume3D(const Shape3D& shape)
+{
+    constexpr double pi = 3.14159265358979323846;
+    switch (shape.kind)
+    {
+    case Shape3D::Kind::box:
+    case Shape3D::Kind::tank:
+        return (shape.max - shape.min).prod();
+    case Shape3D::Kind::cylinder:
+        return pi * shape.radius * shape.radius * shape.height;
+    case Shape3D::Kind::stl:
+        return enclosedVolume(shape.mesh);
+    }
+    return 0;
+}
+
+double area3D(const Shape3D& shape)
+{
+    constexpr double pi = 3.14159265358979323846;
+    const Point3 size = shape.max - shape.min;
+    switch (shape.kind)
+    {
+    case Shape3D::Kind::box:
+        return 2 * (size.x() * size.y() + size.y() * size.z() + size.z() * size.x());
+    case Shape3D::Kind::tank:
+        return size.x() * size.z() + 2 * size.y() * (size.x() + size.z());
+    case Shape3D::Kind::cylinder:
+        return 2 * pi * shape.radius * (shape.height + shape.radius);
+    case Shape3D::Kind::stl:
+        return surfaceArea(shape.mesh);
+    }
+    return 0;
+}
+
 // The solitary wave's crest above still water over the fluid's x-range, if
 // its parameters make sense (checkSolitaryWave reports them otherwise).
 double waveMeasure(const ParticleSetupSpec& spec)
@@ -129,18 +167,20 @@ double waveMeasure(const ParticleSetupSpec& spec)
 ParticleEstimate estimateParticles(const ParticleSetupSpec& spec)
 {
     const double dx = spec.spacing;
-    const double cell = std::pow(dx, dim);     // the volume a fluid particle stands for
-    const double face = std::pow(dx, dim - 1); // the wall surface a solid particle stands for
+    const bool solid3D = spec.dimension == 3;
+    // The volume a fluid particle stands for, the wall surface a solid particle stands for.
+    const double cell = std::pow(dx, spec.dimension);
+    const double face = std::pow(dx, spec.dimension - 1);
     ParticleEstimate estimate;
     for (const FluidRegion& region : spec.fluid)
     {
-        estimate.fluid += regionMeasure(region) / cell;
+        estimate.fluid += (solid3D ? volume3D(region.shape3D) : regionMeasure(region)) / cell;
     }
     estimate.fluid += waveMeasure(spec) / cell;
     const double layers = 1.0 + std::max(0, spec.dummyLayers);
     for (const WallSpec& wall : spec.walls)
     {
-        estimate.solid += wallMeasure(wall) / face * layers;
+        estimate.solid += (solid3D ? area3D(wall.shape3D) : wallMeasure(wall)) / face * layers;
     }
     return estimate;
 }
@@ -156,15 +196,21 @@ void checkParticleBudget(const ParticleSetupSpec& spec)
     }
     // Every region and wall lies inside the domain (checked before), so its
     // corners bound every lattice index.
-    for (const Point2& corner : {spec.domainMin, spec.domainMax})
+    const bool solid3D = spec.dimension == 3;
+    const Point3 lowCorner =
+        solid3D ? spec.domainMin3 : Point3(spec.domainMin.x(), spec.domainMin.y(), 0);
+    const Point3 highCorner =
+        solid3D ? spec.domainMax3 : Point3(spec.domainMax.x(), spec.domainMax.y(), 0);
+    for (const Point3& corner : {lowCorner, highCorner})
     {
         const double far = corner.cwiseAbs().maxCoeff() / dx;
         if (!(far <= maxLatticeIndex))
         {
             std::ostringstream s;
             s << spacingKeyword(spec) << ": the domain corner (" << corner.x() << ' ' << corner.y()
-              << ") (" << spec.domainOrigin << ") is " << approximately(far)
-              << " spacings from the origin, more than the " << approximately(maxLatticeIndex)
+              << (solid3D ? " " + number(corner.z()) : std::string()) << ") (" << spec.domainOrigin
+              << ") is " << approximately(far) << " spacings from the origin, more than the "
+              << approximately(maxLatticeIndex)
               << " the lattice's indices allow; move the case nearer the origin or coarsen "
                  "the spacing";
             throw FatalError(s.str());
@@ -187,15 +233,24 @@ void checkParticleBudget(const ParticleSetupSpec& spec)
     // (one spacing of margin each way).
     for (const FluidRegion& region : spec.fluid)
     {
-        const PointChain outline = outlineOf(region);
-        Point2 lo = outline[0];
-        Point2 hi = outline[0];
-        for (const Point2& p : outline)
+        double scanned = 0;
+        if (solid3D)
         {
-            lo = lo.cwiseMin(p);
-            hi = hi.cwiseMax(p);
+            const Solid3D shape(region.shape3D, dx);
+            scanned = (((shape.upperCorner() - shape.lowerCorner()) / dx).array() + 3).prod();
         }
-        const double scanned = ((hi.x() - lo.x()) / dx + 3) * ((hi.y() - lo.y()) / dx + 3);
+        else
+        {
+            const PointChain outline = outlineOf(region);
+            Point2 lo = outline[0];
+            Point2 hi = outline[0];
+            for (const Point2& p : outline)
+            {
+                lo = lo.cwiseMin(p);
+                hi = hi.cwiseMax(p);
+            }
+            scanned = ((hi.x() - lo.x()) / dx + 3) * ((hi.y() - lo.y()) / dx + 3);
+        }
         if (!(scanned <= scanFactor * limit))
         {
             throw FatalError(region.source.describe() + ": its bounding box holds about " +

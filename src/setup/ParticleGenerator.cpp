@@ -3,6 +3,7 @@
 #include "core/FatalError.hpp"
 #include "setup/HydrostaticInitialiser.hpp"
 #include "setup/ParticleBudget.hpp"
+#include "setup/ParticleGenerator3D.hpp"
 #include "setup/PointGrid.hpp"
 #include "setup/SolitaryWave.hpp"
 #include "setup/WallSide.hpp"
@@ -237,8 +238,30 @@ double latticeShift(const ParticleSetupSpec& spec, const Point2& p)
     return std::isfinite(bed) ? bed - dx * std::round(bed / dx) : 0.0;
 }
 
+void checkCaseDimension(const ParticleSetupSpec& spec)
+{
+    if (spec.dimension == dim)
+    {
+        return;
+    }
+    const std::string where =
+        spec.dimensionOrigin.empty()
+            ? spec.source.describe() + ": (no keyword 'dimension': 2 by default)"
+            : spec.dimensionOrigin + ": keyword 'dimension':";
+    throw FatalError(where + " the case is " + std::to_string(spec.dimension) +
+                     "-dimensional, but this program was built for dim = " + std::to_string(dim) +
+                     " (ISPH_DIM=" + std::to_string(dim) + "); run its " +
+                     std::to_string(spec.dimension) + "D build");
+}
+
 void checkParticleSetupSpec(const ParticleSetupSpec& spec)
 {
+    checkCaseDimension(spec);
+    if (spec.dimension == 3)
+    {
+        checkParticleSetupSpec3D(spec);
+        return;
+    }
     if (!(spec.spacing > 0) || !std::isfinite(spec.spacing))
     {
         fail(spec.source, "spacing must be positive, found " + std::to_string(spec.spacing));
@@ -297,10 +320,10 @@ void checkParticleSetupSpec(const ParticleSetupSpec& spec)
 
 ParticleSet generateParticles(const ParticleSetupSpec& spec, std::ostream* warnings)
 {
-    if (dim != 2)
+    checkCaseDimension(spec);
+    if (spec.dimension == 3)
     {
-        throw FatalError("particleSetup builds two-dimensional cases only (this build has dim = " +
-                         std::to_string(dim) + ")");
+        return generateParticles3D(spec, warnings);
     }
     checkParticleSetupSpec(spec);
     const double dx = spec.spacing;

@@ -1,5 +1,7 @@
 #pragma once
-// Builds the initial particles of a case from its ParticleSetupSpec.
+// Builds the initial particles of a case from its ParticleSetupSpec.  The
+// rules below are those of a 2D case; a 3D case (spec.dimension 3, in a 3D
+// build) follows the same ones in three dimensions (ParticleGenerator3D.hpp).
 //
 //  * Fluid: the points ((i + 1/2) dx, (j + 1/2) dx) of one lattice, for all
 //    integers i, j, that fall inside a fluid region, so that a box [0,1]x[0,2]
@@ -43,6 +45,10 @@ namespace isph
 
 // warnings: where the points dropped by clipToWalls are reported (none if null).
 ParticleSet generateParticles(const ParticleSetupSpec& spec, std::ostream* warnings = nullptr);
+
+// FatalError naming the line of 'dimension' when spec.dimension is not the
+// build's (isph::dim): particleSetup makes cases of its build's dimension.
+void checkCaseDimension(const ParticleSetupSpec& spec);
 
 // Throws FatalError for the first bad piece of geometry in spec, and for a
 // setup over its particle budget (called by generateParticles; exposed for

@@ -5,6 +5,7 @@
 // case's dictionaries; tests may build one directly.
 #include "core/Types.hpp"
 #include "setup/Polygon.hpp"
+#include "setup/Shape3D.hpp"
 #include "setup/WallLayers.hpp"
 
 #include <Eigen/Core>
@@ -30,14 +31,17 @@ struct FluidRegion
 {
     enum class Shape
     {
-        box,
-        polygon
+        box,      // 2D and 3D
+        polygon,  // 2D
+        cylinder, // 3D
+        stl       // 3D
     };
     GeometrySource source;
     Shape shape = Shape::box;
-    Point2 min = Point2::Zero(); // box
+    Point2 min = Point2::Zero(); // box (2D)
     Point2 max = Point2::Zero();
     PointChain points; // polygon, either orientation
+    Shape3D shape3D;   // a 3D case's box, cylinder or stl
     // Lattice points on a wall's solid side (behind a polyline, inside a
     // block) are an error unless the region asks for them to be dropped
     // (clipToWalls yes;), e.g. a pool drawn over an obstacle.
@@ -48,8 +52,11 @@ struct WallSpec
 {
     enum class Shape
     {
-        polyline, // an open wall line with the fluid on one side
-        box       // a solid block: the fluid is outside it
+        polyline, // 2D: an open wall line with the fluid on one side
+        box,      // 2D and 3D: a solid block, the fluid is outside it
+        tank,     // 3D: an open-top box, the fluid inside (Shape3D.hpp)
+        cylinder, // 3D: a solid cylinder
+        stl       // 3D: the solid inside a closed surface
     };
     GeometrySource source;
     std::string name; // the keyword in walls { ... }, e.g. "tank"
@@ -58,6 +65,7 @@ struct WallSpec
     SolidSide solidSide = SolidSide::right; // polyline: right = fluid on the left
     Point2 min = Point2::Zero();            // box
     Point2 max = Point2::Zero();
+    Shape3D shape3D; // a 3D case's box, tank, cylinder or stl
     // polyline, optional: a name for each edge (points[i] to points[i + 1]),
     // by which a function object (forces) picks a part of the wall.  The
     // particles do not depend on it.  Empty when not given.
@@ -85,22 +93,28 @@ inline constexpr label defaultMaxParticles = 20000000;
 
 struct ParticleSetupSpec
 {
-    GeometrySource source;     // the setup dictionary itself
-    double spacing = 0;        // dx [m]
-    std::string spacingOrigin; // "file:line" of 'spacing', for messages
+    GeometrySource source; // the setup dictionary itself
+    // 2 or 3 (keyword dimension, default 2); the generator makes a case of
+    // the build's dimension (isph::dim) only.
+    int dimension = 2;
+    std::string dimensionOrigin; // "file:line" of 'dimension', empty when the default applies
+    double spacing = 0;          // dx [m]
+    std::string spacingOrigin;   // "file:line" of 'spacing', for messages
     // The resource guard (ParticleBudget.hpp); maxParticlesOrigin is empty
     // when the default applies.
     label maxParticles = defaultMaxParticles;
     std::string maxParticlesOrigin;
     Point2 domainMin = Point2::Zero();
     Point2 domainMax = Point2::Zero();
+    Point3 domainMin3 = Point3::Zero(); // the domain with its z range (3D cases)
+    Point3 domainMax3 = Point3::Zero();
     std::string domainOrigin;
     int dummyLayers = 0;
     std::vector<FluidRegion> fluid;
     std::vector<WallSpec> walls;
 
     double density = 1000;                             // rho [kg/m^3]
-    Eigen::Vector2d gravity = Eigen::Vector2d::Zero(); // g [m/s^2]
+    Eigen::Vector3d gravity = Eigen::Vector3d::Zero(); // g [m/s^2], z = 0 in a 2D case
     bool hydrostaticPressure = false;
     // bedFittedLattice: each lattice column is moved up or down (by at most
     // dx/2) so that its points stand (k + 1/2) dx above the wall line beneath

@@ -3,8 +3,10 @@
 #include "core/FatalError.hpp"
 #include "kernels/KernelModel.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <ostream>
+#include <set>
 #include <sstream>
 #include <utility>
 
@@ -36,6 +38,53 @@ std::string joined(const std::vector<std::string>& words)
         out += (out.empty() ? "" : " ") + w;
     }
     return out;
+}
+
+std::string readType(const Dictionary& region, const GeometrySource& source,
+                     const std::vector<std::string>& allowed);
+
+// The types of fluid regions and walls each dimension takes.
+const std::vector<std::string>& fluidTypes(int dimension)
+{
+    static const std::vector<std::string> two{"box", "polygon"};
+    static const std::vector<std::string> three{"box", "cylinder", "stl"};
+    return dimension == 3 ? three : two;
+}
+const std::vector<std::string>& wallTypes(int dimension)
+{
+    static const std::vector<std::string> two{"polyline", "box"};
+    static const std::vector<std::string> three{"tank", "box", "cylinder", "stl"};
+    return dimension == 3 ? three : two;
+}
+
+bool listed(const std::vector<std::string>& words, const std::string& word)
+{
+    return std::find(words.begin(), words.end(), word) != words.end();
+}
+
+std::string dimensional(int dimension)
+{
+    return dimension == 3 ? "three-dimensional" : "two-dimensional";
+}
+
+// The region's type, one of allowed (those of the case's dimension; the
+// message lists them, and says so when the type belongs to the other dimension).
+std::string readType(const Dictionary& region, const GeometrySource& source,
+                     const std::vector<std::string>& allowed,
+                     const std::vector<std::string>& otherDimension, int dimension)
+{
+    if (region.found("type"))
+    {
+        const std::string type = region.get<std::string>("type");
+        if (!listed(allowed, type) && listed(otherDimension, type))
+        {
+            throw FatalError(region.location("type") + ": " + source.name + ": type '" + type +
+                             "' is for " + dimensional(5 - dimension) + " cases; this case is " +
+                             dimensional(dimension) + " (dimension " + std::to_string(dimension) +
+                             ") and its types are: " + joined(allowed));
+        }
+    }
+    return readType(region, source, allowed);
 }
 
 // The region's type, one of allowed; the message lists them.
@@ -77,7 +126,45 @@ template <class Read> void withinRegion(const GeometrySource& source, Read read)
     }
 }
 
-FluidRegion readFluidRegion(const Dictionary& fluid, const std::string& name,
+// A 3D shape's keywords (Shape3D.hpp); the keywords it knows, for the warnings.
+Shape3D readShape3D(const Dictionary& dict, const std::string& type, std::set<std::string>& known)
+{
+    Shape3D shape;
+    if (type == "box" || type == "tank")
+    {
+        shape.kind = type == "box" ? Shape3D::Kind::box : Shape3D::Kind::tank;
+        shape.min = dict.get<Eigen::Vector3d>("min");
+        shape.max = dict.get<Eigen::Vector3d>("max");
+        known.insert({"min", "max"});
+    }
+    else if (type == "cylinder")
+    {
+        shape.kind = Shape3D::Kind::cylinder;
+        shape.base = dict.get<Eigen::Vector3d>("base");
+        const Eigen::Vector3d axis = dict.get<Eigen::Vector3d>("axis");
+        if (!(axis.norm() > 0) || !axis.allFinite())
+        {
+            std::ostringstream s;
+            s << dict.location("axis") << ": keyword 'axis': expected a direction, found ("
+              << axis.x() << ' ' << axis.y() << ' ' << axis.z() << ")";
+            throw FatalError(s.str());
+        }
+        shape.axis = axis.normalized();
+        shape.radius = dict.get<double>("radius");
+        shape.height = dict.get<double>("height");
+        known.insert({"base", "axis", "radius", "height"});
+    }
+    else
+    {
+        shape.kind = Shape3D::Kind::stl;
+        shape.file = dict.get<std::string>("file");
+        shape.fileOrigin = dict.location("file");
+        known.insert("file");
+    }
+    return shape;
+}
+
+FluidRegion readFluidRegion(const Dictionary& fluid, const std::string& name, int dimension,
                             std::ostream* warnings)
 {
     FluidRegion region;
@@ -92,8 +179,23 @@ FluidRegion readFluidRegion(const Dictionary& fluid, const std::string& name,
                                  ": expected a sub-dictionary { type ...; ... }");
             }
             const Dictionary& dict = fluid.subDict(name);
-            const std::string type = readType(dict, region.source, {"box", "polygon"});
-            if (type == "box")
+            const std::string type = readType(dict, region.source, fluidTypes(dimension),
+                                              fluidTypes(5 - dimension), dimension);
+            if (dimension == 3)
+            {
+                std::set<std::string> known{"type", "clipToWalls"};
+                region.shape3D = readShape3D(dict, type, known);
+                region.shape = type == "box"        ? FluidRegion::Shape::box
+                               : type == "cylinder" ? FluidRegion::Shape::cylinder
+                                                    : FluidRegion::Shape::stl;
+                region.min = point2(region.shape3D.min);
+                region.max = point2(region.shape3D.max);
+                if (warnings)
+                {
+                    dict.warnUnknownKeywords(known, *warnings);
+                }
+            }
+            else if (type == "box")
             {
                 region.shape = FluidRegion::Shape::box;
                 region.min = point2(dict.get<Eigen::Vector3d>("min"));
@@ -174,7 +276,8 @@ void checkWallNamesUnique(const std::vector<WallSpec>& walls)
     }
 }
 
-WallSpec readWall(const Dictionary& walls, const std::string& name, std::ostream* warnings)
+WallSpec readWall(const Dictionary& walls, const std::string& name, int dimension,
+                  std::ostream* warnings)
 {
     WallSpec wall;
     wall.source = {"wall '" + name + "'", walls.location(name)};
@@ -188,8 +291,24 @@ WallSpec readWall(const Dictionary& walls, const std::string& name, std::ostream
                                           ": expected a sub-dictionary { type ...; ... }");
                      }
                      const Dictionary& dict = walls.subDict(name);
-                     const std::string type = readType(dict, wall.source, {"polyline", "box"});
-                     if (type == "polyline")
+                     const std::string type = readType(dict, wall.source, wallTypes(dimension),
+                                                       wallTypes(5 - dimension), dimension);
+                     if (dimension == 3)
+                     {
+                         std::set<std::string> known{"type"};
+                         wall.shape3D = readShape3D(dict, type, known);
+                         wall.shape = type == "box"        ? WallSpec::Shape::box
+                                      : type == "tank"     ? WallSpec::Shape::tank
+                                      : type == "cylinder" ? WallSpec::Shape::cylinder
+                                                           : WallSpec::Shape::stl;
+                         wall.min = point2(wall.shape3D.min);
+                         wall.max = point2(wall.shape3D.max);
+                         if (warnings)
+                         {
+                             dict.warnUnknownKeywords(known, *warnings);
+                         }
+                     }
+                     else if (type == "polyline")
                      {
                          wall.shape = WallSpec::Shape::polyline;
                          wall.points = readPoints(dict, "points");
@@ -268,6 +387,29 @@ int readDummyLayers(const Dictionary& setupDict, double smoothingLengthRatio)
                      found + "'");
 }
 
+// dimension: 2 or 3.  Read in either build (function objects read a case's
+// wall names whatever the build); generateParticles refuses a case of the
+// other dimension than the build's.
+void readDimension(const Dictionary& setupDict, ParticleSetupSpec& spec)
+{
+    if (!setupDict.found("dimension"))
+    {
+        return; // 2, the spec's default
+    }
+    spec.dimensionOrigin = setupDict.location("dimension");
+    const DictEntry& entry = setupDict.entry("dimension");
+    const bool valid = entry.values.size() == 1 &&
+                       entry.values[0].kind == DictValue::Kind::number &&
+                       (entry.values[0].number == 2 || entry.values[0].number == 3);
+    if (!valid)
+    {
+        const std::string found = entry.values.empty() ? "nothing" : entry.values[0].describe();
+        throw FatalError(spec.dimensionOrigin + ": keyword 'dimension': expected 2 or 3, found '" +
+                         found + "'");
+    }
+    spec.dimension = static_cast<int>(entry.values[0].number);
+}
+
 // maxParticles: a whole number >= 1 (2e7 is one), below 2^53 so that it is
 // exact as a double and as a label.
 void readMaxParticles(const Dictionary& setupDict, ParticleSetupSpec& spec)
@@ -306,10 +448,11 @@ ParticleSetupSpec readParticleSetupSpec(const Dictionary& setupDict, const Dicti
     {
         setupDict.warnUnknownKeywords({"spacing", "domain", "hydrostaticPressure", "dummyLayers",
                                        "bedFittedLattice", "fluid", "walls", "initialCondition",
-                                       "maxParticles"},
+                                       "maxParticles", "dimension"},
                                       *warnings);
     }
 
+    readDimension(setupDict, spec);
     spec.spacing = setupDict.get<double>("spacing");
     spec.spacingOrigin = setupDict.location("spacing");
     if (!(spec.spacing > 0) || !std::isfinite(spec.spacing))
@@ -323,8 +466,10 @@ ParticleSetupSpec readParticleSetupSpec(const Dictionary& setupDict, const Dicti
 
     const Dictionary& domain = setupDict.subDict("domain");
     spec.domainOrigin = setupDict.location("domain");
-    spec.domainMin = point2(domain.get<Eigen::Vector3d>("min"));
-    spec.domainMax = point2(domain.get<Eigen::Vector3d>("max"));
+    spec.domainMin3 = domain.get<Eigen::Vector3d>("min");
+    spec.domainMax3 = domain.get<Eigen::Vector3d>("max");
+    spec.domainMin = point2(spec.domainMin3);
+    spec.domainMax = point2(spec.domainMax3);
 
     spec.hydrostaticPressure = setupDict.getOrDefault<bool>("hydrostaticPressure", false);
     spec.bedFittedLattice = setupDict.getOrDefault<bool>("bedFittedLattice", false);
@@ -335,7 +480,7 @@ ParticleSetupSpec readParticleSetupSpec(const Dictionary& setupDict, const Dicti
     const Dictionary& fluid = setupDict.subDict("fluid");
     for (const std::string& name : fluid.keywords())
     {
-        spec.fluid.push_back(readFluidRegion(fluid, name, warnings));
+        spec.fluid.push_back(readFluidRegion(fluid, name, spec.dimension, warnings));
     }
     if (spec.fluid.empty())
     {
@@ -346,7 +491,7 @@ ParticleSetupSpec readParticleSetupSpec(const Dictionary& setupDict, const Dicti
         const Dictionary& walls = setupDict.subDict("walls");
         for (const std::string& name : walls.keywords())
         {
-            spec.walls.push_back(readWall(walls, name, warnings));
+            spec.walls.push_back(readWall(walls, name, spec.dimension, warnings));
         }
         checkWallNamesUnique(spec.walls);
     }
@@ -357,7 +502,11 @@ ParticleSetupSpec readParticleSetupSpec(const Dictionary& setupDict, const Dicti
         throw FatalError(physicalProperties.location("rho") +
                          ": keyword 'rho': the density must be positive");
     }
-    spec.gravity = point2(gravity.get<Eigen::Vector3d>("value"));
+    spec.gravity = gravity.get<Eigen::Vector3d>("value");
+    if (spec.dimension == 2)
+    {
+        spec.gravity.z() = 0; // a 2D case lives in the plane z = 0
+    }
     if (setupDict.found("initialCondition"))
     {
         spec.solitaryWave = readInitialCondition(setupDict, warnings);

@@ -4,6 +4,7 @@
 // and constant/g (for the hydrostatic pressure).  The geometry work is in
 // libisph's setup/ module; this program only reads, writes and reports.
 #include "case/CommandLine.hpp"
+#include "case/SetupSurfaces.hpp"
 #include "core/FatalError.hpp"
 #include "dictionary/Dictionary.hpp"
 #include "io/ParticleFile.hpp"
@@ -58,7 +59,12 @@ void printSummary(std::ostream& out, const ParticleSet& particles, const Particl
     const auto vec = [](const Vector& v)
     {
         std::ostringstream s;
-        s << '(' << v[0] << ' ' << v[1] << ')';
+        s << '(' << v[0];
+        for (int d = 1; d < dim; ++d)
+        {
+            s << ' ' << v[d];
+        }
+        s << ')';
         return s.str();
     };
     out << "Particles\n"
@@ -100,8 +106,9 @@ int main(int argc, char* argv[])
         const Dictionary gravity = readCaseDictionary(caseDir, "constant/g");
         const WriteFormat format = readWriteFormat(caseDir);
 
-        const ParticleSetupSpec spec =
+        ParticleSetupSpec spec =
             readParticleSetupSpec(setupDict, sphSchemes, physicalProperties, gravity, &std::cerr);
+        readSetupSurfaces(spec, caseDir); // the STL files a 3D case names
         std::cout << "Generating particles from " << setupDict.fileName() << "\n\n";
         ParticleFile file;
         file.particles = generateParticles(spec, &std::cerr);

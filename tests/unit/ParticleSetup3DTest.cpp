@@ -1,0 +1,429 @@
+// The particle generator in three dimensions (issue #22): tanks, boxes,
+// cylinders and STL surfaces on the lattice ((i+1/2) dx, (j+1/2) dx,
+// (k+1/2) dx), and the dictionary's dimension checks.
+#include "TestDirectory.hpp"
+#include "ThreeDimensionalScene.hpp"
+#include "case/SetupSurfaces.hpp"
+#include "core/FatalError.hpp"
+#include "dictionary/Dictionary.hpp"
+#include "setup/ParticleGenerator.hpp"
+#include "setup/ParticleSetupSpecReader.hpp"
+#include "setup/PointGrid.hpp"
+#include "setup/TriangleMeshGeometry.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <sstream>
+#include <string>
+#include <vector>
+
+using namespace isph;
+namespace fs = std::filesystem;
+
+namespace
+{
+const std::string setupFile = "system/particleSetupDict";
+
+Dictionary sphSchemes()
+{
+    return Dictionary::readString("smoothingLengthRatio 1.3;", "system/sphSchemes");
+}
+Dictionary physicalProperties()
+{
+    return Dictionary::readString("rho [1 -3 0 0 0 0 0] 1000;", "constant/physicalProperties");
+}
+Dictionary gravity()
+{
+    return Dictionary::readString("dimensions [0 1 -2 0 0 0 0]; value (0 -9.81 0);", "constant/g");
+}
+
+ParticleSetupSpec specFromText(const std::string& text, const fs::path& caseDir = ".")
+{
+    ParticleSetupSpec spec = readParticleSetupSpec(Dictionary::readString(text, setupFile),
+                                                   sphSchemes(), physicalProperties(), gravity());
+    readSetupSurfaces(spec, caseDir);
+    return spec;
+}
+
+std::string errorOf(const std::string& text, const fs::path& caseDir = ".")
+{
+    try
+    {
+        generateParticles(specFromText(text, caseDir));
+    }
+    catch (const FatalError& e)
+    {
+        return e.what();
+    }
+    return "(no error)";
+}
+
+void expectParts(const std::string& message, const std::vector<std::string>& parts)
+{
+    for (const std::string& part : parts)
+    {
+        EXPECT_NE(message.find(part), std::string::npos) << "expected '" << part << "' in:\n"
+                                                         << message;
+    }
+}
+
+// A tank 10 x 6 x 4 spacings inside (dx = 0.1), water 5 spacings deep, one
+// entry a line: dimension on line 1, the fluid region on line 6, the tank
+// on line 10.
+std::string
+tankCase(const std::string& fluid = "    water { type box; min (0 0 0); max (1 0.5 0.4); }\n")
+{
+    return std::string("dimension 3;\n") +                             // 1
+           "spacing 0.1;\n" +                                          // 2
+           "hydrostaticPressure yes;\n" +                              // 3
+           "domain { min (-1 -1 -1); max (2 2 2); }\n" +               // 4
+           "fluid\n{\n" +                                              // 5, 6
+           fluid +                                                     // 7
+           "}\n" +                                                     // 8
+           "walls\n{\n" +                                              // 9, 10
+           "    tank { type tank; min (0 0 0); max (1 0.6 0.4); }\n" + // 11
+           "}\n";
+}
+
+// Twelve triangles of the box [lo, hi] as an ascii STL, leaving out the
+// faces listed (0..5: -x, +x, -y, +y, -z, +z).
+std::string boxStl(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi,
+                   const std::vector<int>& missingFaces = {})
+{
+    const auto corner = [&](int bits)
+    {
+        return Eigen::Vector3d(bits & 1 ? hi.x() : lo.x(), bits & 2 ? hi.y() : lo.y(),
+                               bits & 4 ? hi.z() : lo.z());
+    };
+    // Each face's four corners in order round it.
+    const int faces[6][4] = {{0, 2, 6, 4}, {1, 5, 7, 3}, {0, 4, 5, 1},
+                             {2, 3, 7, 6}, {0, 1, 3, 2}, {4, 6, 7, 5}};
+    std::ostringstream s;
+    s << "solid box\n";
+    const auto triangle = [&](int a, int b, int c)
+    {
+        s << " facet normal 0 0 0\n  outer loop\n";
+        for (const int v : {a, b, c})
+        {
+            const Eigen::Vector3d p = corner(v);
+            s << "   vertex " << p.x() << ' ' << p.y() << ' ' << p.z() << '\n';
+        }
+        s << "  endloop\n endfacet\n";
+    };
+    for (int f = 0; f < 6; ++f)
+    {
+        if (std::find(missingFaces.begin(), missingFaces.end(), f) != missingFaces.end())
+        {
+            continue;
+        }
+        triangle(faces[f][0], faces[f][1], faces[f][2]);
+        triangle(faces[f][0], faces[f][2], faces[f][3]);
+    }
+    s << "endsolid box\n";
+    return s.str();
+}
+
+Eigen::Vector3d at(const ParticleSet& p, std::size_t i)
+{
+    return Eigen::Vector3d(p.position[i][0], p.position[i][1], p.position[i][dim - 1]);
+}
+
+std::size_t count(const ParticleSet& p, ParticleType t)
+{
+    return p.count(t);
+}
+
+std::vector<std::size_t> ofType(const ParticleSet& p, ParticleType t)
+{
+    std::vector<std::size_t> out;
+    for (std::size_t i = 0; i < p.size(); ++i)
+    {
+        if (p.type[i] == static_cast<std::uint8_t>(t))
+        {
+            out.push_back(i);
+        }
+    }
+    return out;
+}
+} // namespace
+
+TEST(ParticleSetup3D, TankWithWaterHasTheLatticeCounts)
+{
+    ISPH_THREE_DIMENSIONAL_SCENE("a 3D tank");
+    const ParticleSet p = generateParticles(specFromText(tankCase()));
+    EXPECT_EQ(count(p, ParticleType::fluid), 10u * 5u * 4u);
+    // Wall particles: the lattice points one spacing round the cavity below
+    // its top, (10 + 2)(4 + 2)(6 + 1) - 10 * 4 * 6; dummies: those deeper
+    // than dx and at most 4 dx from the cavity (counted by hand once).
+    EXPECT_EQ(count(p, ParticleType::wall), 264u);
+    EXPECT_EQ(count(p, ParticleType::dummy), 1384u);
+    // ids: fluid, then wall, then dummy.
+    const auto rank = [&](std::size_t i)
+    {
+        return p.type[i] == static_cast<std::uint8_t>(ParticleType::fluid)  ? 0
+               : p.type[i] == static_cast<std::uint8_t>(ParticleType::wall) ? 1
+                                                                            : 2;
+    };
+    for (std::size_t i = 0; i < p.size(); ++i)
+    {
+        EXPECT_EQ(p.id[i], static_cast<label>(i));
+        if (i > 0)
+        {
+            EXPECT_LE(rank(i - 1), rank(i));
+        }
+    }
+    // The floor's wall layer dx/2 below it, the dummies (k + 1/2) dx.
+    for (const std::size_t i : ofType(p, ParticleType::wall))
+    {
+        const Eigen::Vector3d r = at(p, i);
+        if (r.x() > 0 && r.x() < 1 && r.z() > 0 && r.z() < 0.4)
+        {
+            EXPECT_NEAR(r.y(), -0.05, 1e-12);
+        }
+    }
+}
+
+TEST(ParticleSetup3D, FluidKeepsClearOfTheSolid)
+{
+    ISPH_THREE_DIMENSIONAL_SCENE("a 3D tank");
+    const double dx = 0.1;
+    const ParticleSet p = generateParticles(specFromText(tankCase()));
+    PointGrid3 solid(dx);
+    for (std::size_t i = 0; i < p.size(); ++i)
+    {
+        if (p.type[i] != static_cast<std::uint8_t>(ParticleType::fluid))
+        {
+            solid.add(at(p, i));
+        }
+    }
+    for (const std::size_t i : ofType(p, ParticleType::fluid))
+    {
+        const Eigen::Vector3d r = at(p, i);
+        EXPECT_GE((solid.point(solid.nearest(r)) - r).norm(), 0.99 * dx) << r.transpose();
+    }
+}
+
+TEST(ParticleSetup3D, BottomCornerHasAFullKernelSupport)
+{
+    ISPH_THREE_DIMENSIONAL_SCENE("a 3D tank");
+    const double dx = 0.1;
+    const double support = 2 * 1.3 * dx;
+    const ParticleSet p = generateParticles(specFromText(tankCase()));
+    // An interior particle of an infinite lattice: the lattice vectors
+    // shorter than 2h (h = 1.3 dx, 3 dummy layers).
+    std::size_t full = 0;
+    for (int i = -3; i <= 3; ++i)
+    {
+        for (int j = -3; j <= 3; ++j)
+        {
+            for (int k = -3; k <= 3; ++k)
+            {
+                full += (i || j || k) && std::sqrt(i * i + j * j + k * k) * dx < support;
+            }
+        }
+    }
+    for (const Eigen::Vector3d corner :
+         {Eigen::Vector3d(0.05, 0.05, 0.05), Eigen::Vector3d(0.95, 0.05, 0.35)})
+    {
+        std::size_t self = p.size();
+        std::size_t neighbours = 0;
+        for (std::size_t j = 0; j < p.size(); ++j)
+        {
+            const double d = (at(p, j) - corner).norm();
+            if (d < 1e-9)
+            {
+                self = j;
+            }
+            else if (d < support)
+            {
+                ++neighbours;
+            }
+        }
+        ASSERT_LT(self, p.size());
+        EXPECT_EQ(p.type[self], static_cast<std::uint8_t>(ParticleType::fluid));
+        EXPECT_EQ(neighbours, full) << "round " << corner.transpose();
+    }
+}
+
+TEST(ParticleSetup3D, EachDummyBelongsToItsNearestWallParticle)
+{
+    ISPH_THREE_DIMENSIONAL_SCENE("a 3D tank");
+    const ParticleSet p = generateParticles(specFromText(tankCase()));
+    const std::vector<std::size_t> walls = ofType(p, ParticleType::wall);
+    for (const std::size_t i : ofType(p, ParticleType::dummy))
+    {
+        ASSERT_GE(p.wallId[i], 0);
+        const auto wall = static_cast<std::size_t>(p.wallId[i]);
+        ASSERT_EQ(p.type[wall], static_cast<std::uint8_t>(ParticleType::wall));
+        double nearest = 1e300;
+        for (const std::size_t w : walls) // brute force, independent of the generator's grid
+        {
+            nearest = std::min(nearest, (at(p, w) - at(p, i)).norm());
+        }
+        EXPECT_NEAR((at(p, wall) - at(p, i)).norm(), nearest, 1e-12);
+    }
+}
+
+TEST(ParticleSetup3D, HydrostaticPressureIsRhoGDepth)
+{
+    ISPH_THREE_DIMENSIONAL_SCENE("a 3D tank");
+    const ParticleSet p = generateParticles(specFromText(tankCase()));
+    for (const std::size_t i : ofType(p, ParticleType::fluid))
+    {
+        EXPECT_NEAR(p.pressure[i], 1000 * 9.81 * (0.5 - at(p, i).y()), 1e-9);
+    }
+    // A dummy under the floor carries the column above it.
+    for (const std::size_t i : ofType(p, ParticleType::dummy))
+    {
+        const Eigen::Vector3d r = at(p, i);
+        if (r.x() > 0 && r.x() < 1 && r.z() > 0 && r.z() < 0.4)
+        {
+            EXPECT_NEAR(p.pressure[i], 1000 * 9.81 * (0.5 - r.y()), 1e-9);
+        }
+    }
+}
+
+TEST(ParticleSetup3D, CylinderHoldsItsVolumeOfParticles)
+{
+    ISPH_THREE_DIMENSIONAL_SCENE("a 3D cylinder");
+    const std::string text = "dimension 3; spacing 0.02;\n"
+                             "domain { min (-1 -1 -1); max (2 2 2); }\n"
+                             "fluid { column { type cylinder; base (0.5 0 0.5); axis (0 2 0);\n"
+                             "                 radius 0.3; height 0.5; } }\n";
+    const ParticleSet p = generateParticles(specFromText(text));
+    const double expected = M_PI * 0.3 * 0.3 * 0.5 / std::pow(0.02, 3);
+    EXPECT_NEAR(static_cast<double>(count(p, ParticleType::fluid)), expected, 0.03 * expected);
+    for (std::size_t i = 0; i < p.size(); ++i)
+    {
+        const Eigen::Vector3d r = at(p, i);
+        EXPECT_LT(std::hypot(r.x() - 0.5, r.z() - 0.5), 0.3);
+        EXPECT_GE(r.y(), 0);
+        EXPECT_LT(r.y(), 0.5);
+    }
+}
+
+TEST(ParticleSetup3D, StlCubeGivesTheParticlesOfTheBox)
+{
+    ISPH_THREE_DIMENSIONAL_SCENE("a 3D STL surface");
+    test::TestDirectory dir;
+    dir.write("constant/geometry/water.stl",
+              boxStl(Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(1, 0.5, 0.4)));
+    dir.write("constant/geometry/block.stl",
+              boxStl(Eigen::Vector3d(0.4, 0, 0.1), Eigen::Vector3d(0.6, 0.3, 0.3)));
+    const std::string block = "    block { type box; min (0.4 0 0.1); max (0.6 0.3 0.3); }\n";
+    const std::string blockStl = "    block { type stl; file \"constant/geometry/block.stl\"; }\n";
+    const std::string boxWater =
+        "    water { type box; min (0 0 0); max (1 0.5 0.4); clipToWalls yes; }\n";
+    const std::string stlWater = "    water { type stl; file \"constant/geometry/water.stl\"; "
+                                 "clipToWalls yes; }\n";
+    const auto withBlock = [](std::string text, const std::string& wall)
+    { return text.insert(text.rfind("}\n"), wall); };
+
+    const ParticleSet fromBox =
+        generateParticles(specFromText(withBlock(tankCase(boxWater), block)));
+    const ParticleSet fromStl =
+        generateParticles(specFromText(withBlock(tankCase(stlWater), blockStl), dir.path()));
+    EXPECT_LT(count(fromBox, ParticleType::fluid), 200u); // the block took some
+    ASSERT_EQ(fromBox.size(), fromStl.size());
+    for (std::size_t i = 0; i < fromBox.size(); ++i)
+    {
+        EXPECT_EQ(fromBox.type[i], fromStl.type[i]);
+        EXPECT_EQ(fromBox.wallId[i], fromStl.wallId[i]);
+        EXPECT_NEAR((at(fromBox, i) - at(fromStl, i)).norm(), 0, 1e-12) << i;
+    }
+}
+
+TEST(ParticleSetup3D, OpenStlIsAnErrorNamingItsOpenEdges)
+{
+    ISPH_THREE_DIMENSIONAL_SCENE("a 3D STL surface");
+    test::TestDirectory dir;
+    // The cube without its top: two triangles missing, a rim of 4 open edges.
+    dir.write("open.stl", boxStl(Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(1, 0.5, 0.4), {3}));
+    const std::string message =
+        errorOf(tankCase("    water { type stl; file \"open.stl\"; }\n"), dir.path());
+    expectParts(message, {"fluid region 'water'", "system/particleSetupDict:7", "open.stl",
+                          "not closed", "4 open edges"});
+    TriangleMesh mesh;
+    EXPECT_EQ(countEdgeDefects(mesh).open, 0u);
+}
+
+TEST(ParticleSetup3D, MissingStlNamesTheFileAndTheLine)
+{
+    ISPH_THREE_DIMENSIONAL_SCENE("a 3D STL surface");
+    test::TestDirectory dir;
+    const std::string message = errorOf(
+        tankCase("    water { type stl; file \"constant/geometry/none.stl\"; }\n"), dir.path());
+    expectParts(message, {"system/particleSetupDict:7", "none.stl", "no such file"});
+    dir.write("garbage.stl", "this is not an STL file\n");
+    const std::string garbage =
+        errorOf(tankCase("    water { type stl; file \"garbage.stl\"; }\n"), dir.path());
+    expectParts(garbage, {"system/particleSetupDict:7", "garbage.stl"});
+}
+
+TEST(ParticleSetup3D, FluidInsideASolidNamesBoth)
+{
+    ISPH_THREE_DIMENSIONAL_SCENE("a 3D tank");
+    std::string text = tankCase("    water { type box; min (0.4 0 0.1); max (0.6 0.2 0.3); }\n");
+    text.insert(text.rfind("}\n"), "    block { type box; min (0.3 0 0); max (0.7 0.3 0.4); }\n");
+    expectParts(errorOf(text),
+                {"fluid region 'water'", "wall 'block'", "inside the solid", "clipToWalls"});
+    std::string clipped =
+        tankCase("    water { type box; min (0.4 0 0.1); max (0.6 0.2 0.3); clipToWalls yes; }\n");
+    clipped.insert(clipped.rfind("}\n"),
+                   "    block { type box; min (0.3 0 0); max (0.7 0.3 0.4); }\n");
+    expectParts(errorOf(clipped), {"fluid region 'water'", "wall 'block'", "no particles"});
+}
+
+// The reader knows both dimensions' types in either build.
+TEST(ParticleSetup3D, TypesOfTheOtherDimensionAreErrors)
+{
+    expectParts(errorOf(tankCase("    water { type polygon; points ((0 0) (1 0) (1 1)); }\n")),
+                {"system/particleSetupDict:7", "fluid region 'water'", "'polygon'",
+                 "two-dimensional", "box cylinder stl"});
+    std::string text = tankCase();
+    text.insert(text.rfind("}\n"), "    line { type polyline; points ((0 0) (1 0)); }\n");
+    expectParts(errorOf(text), {"system/particleSetupDict:12", "wall 'line'", "'polyline'",
+                                "tank box cylinder stl"});
+    const std::string base = "spacing 0.1;\n"
+                             "domain { min (-1 -1 0); max (2 2 0); }\n"
+                             "fluid { water { type box; min (0 0 0); max (1 0.5 0); } }\n";
+    expectParts(errorOf(base + "walls\n{\n    tank { type tank; min (0 0 0); max (1 1 1); }\n}\n"),
+                {"system/particleSetupDict:6", "wall 'tank'", "'tank'", "three-dimensional",
+                 "polyline box"});
+    expectParts(errorOf(base + "walls\n{\n    post { type cylinder; base (0 0 0); }\n}\n"),
+                {"system/particleSetupDict:6", "wall 'post'", "'cylinder'", "polyline box"});
+}
+
+TEST(ParticleSetup3D, CaseOfTheOtherDimensionIsAnError)
+{
+    const std::string twoD = "spacing 0.1;\n"
+                             "domain { min (-1 -1 0); max (2 2 0); }\n"
+                             "fluid { water { type box; min (0 0 0); max (1 0.5 0); } }\n";
+    if constexpr (dim == 3)
+    {
+        expectParts(errorOf("dimension 2;\n" + twoD),
+                    {"system/particleSetupDict:1", "keyword 'dimension'", "2-dimensional",
+                     "built for dim = 3"});
+        expectParts(errorOf(twoD), {"system/particleSetupDict", "no keyword 'dimension'",
+                                    "2-dimensional", "built for dim = 3"});
+        EXPECT_EQ(errorOf(tankCase()), "(no error)");
+    }
+    else
+    {
+        expectParts(errorOf(tankCase()), {"system/particleSetupDict:1", "keyword 'dimension'",
+                                          "3-dimensional", "built for dim = 2"});
+        // The keyword is accepted where it agrees.
+        EXPECT_EQ(errorOf("dimension 2;\n" + twoD), "(no error)");
+    }
+}
+
+TEST(ParticleSetup3D, DimensionMustBeTwoOrThree)
+{
+    expectParts(errorOf("spacing 0.1;\ndimension 4;\n"),
+                {"system/particleSetupDict:2", "'dimension'", "expected 2 or 3", "'4'"});
+    expectParts(errorOf("spacing 0.1;\ndimension three;\n"),
+                {"system/particleSetupDict:2", "'dimension'", "expected 2 or 3", "'three'"});
+}

@@ -1,5 +1,6 @@
 #include "case/Forces.hpp"
 
+#include "case/SetupSurfaces.hpp"
 #include "core/FatalError.hpp"
 #include "dictionary/Dictionary.hpp"
 #include "dictionary/ModelCoefficients.hpp"
@@ -7,10 +8,12 @@
 #include "particles/ParticleSet.hpp"
 #include "setup/ParticleSetupSpecReader.hpp"
 #include "setup/Polygon.hpp"
+#include "setup/Solid3D.hpp"
 
 #include <cmath>
 #include <iomanip>
 #include <limits>
+#include <optional>
 
 namespace isph
 {
@@ -42,7 +45,7 @@ std::string wallList(const std::vector<WallSpec>& walls)
                 walls[w].source.origin;
         if (!walls[w].edgeNames.empty())
         {
-            text += "; edges";
+            text += walls[w].shape == WallSpec::Shape::tank ? "; faces" : "; edges";
             for (const std::string& e : walls[w].edgeNames)
                 text += " " + e;
         }
@@ -203,6 +206,77 @@ WallForceWeight cornerShare(const WallSpec& wall, long edge, long other)
     return share;
 }
 
+// 3D: the wall a solid particle belongs to is the solid it lies deepest in
+// (Solid3D.hpp).  A tank's particle lies behind one face, or behind two or
+// three past an edge or a corner of the cavity (the shell particleSetup
+// fills there).  Each face it lies behind takes the part of its force
+// along that face's normal, n n^T f, and the face it lies deepest behind
+// takes the rest as well, so that the faces' shares add up to the whole
+// force and each face receives what the half-space behind its plane gives
+// it (the 2D corner patches' rule, cornerShare, for faces at right angles).
+class SolidPlacement3D
+{
+public:
+    SolidPlacement3D(const ParticleSetupSpec& spec) : walls_(spec.walls)
+    {
+        const double reach = (spec.dummyLayers + 2) * spec.spacing;
+        for (const WallSpec& w : walls_)
+            solids_.emplace_back(w.shape3D, reach);
+        tolerance_ = 1e-6 * spec.spacing;
+    }
+
+    // The particle's share of its force that the selected parts take.
+    template <class Selected>
+    WallForceWeight weight(const Vector& r, const Selected& selected) const
+    {
+        const Point3 p(r[0], r[1], r[dim - 1]);
+        std::size_t wall = 0;
+        double deepest = -std::numeric_limits<double>::infinity();
+        for (std::size_t w = 0; w < solids_.size(); ++w)
+        {
+            const double d = solids_[w].depth(p);
+            if (d > deepest)
+            {
+                deepest = d;
+                wall = w;
+            }
+        }
+        const WallSpec& spec = walls_[wall];
+        if (spec.shape != WallSpec::Shape::tank)
+            return selected(wall, -1) ? WallForceWeight(WallForceWeight::Identity())
+                                      : WallForceWeight(WallForceWeight::Zero());
+        const Point3& lo = spec.shape3D.min;
+        const Point3& hi = spec.shape3D.max;
+        const double behind[tankFaceCount] = {lo.y() - p.y(), lo.x() - p.x(), p.x() - hi.x(),
+                                              lo.z() - p.z(), p.z() - hi.z()};
+        const int axis[tankFaceCount] = {1, 0, 0, 2, 2};
+        int primary = 0;
+        for (int f = 1; f < tankFaceCount; ++f)
+            if (behind[f] > behind[primary])
+                primary = f;
+        WallForceWeight share = WallForceWeight::Zero();
+        WallForceWeight rest = WallForceWeight::Identity();
+        for (int f = 0; f < tankFaceCount; ++f)
+        {
+            if (f != primary && !(behind[f] > tolerance_))
+                continue;
+            WallForceWeight normalPart = WallForceWeight::Zero();
+            normalPart(axis[f], axis[f]) = 1;
+            rest -= normalPart;
+            if (selected(wall, f))
+                share += normalPart;
+        }
+        if (selected(wall, primary))
+            share += rest;
+        return share;
+    }
+
+private:
+    const std::vector<WallSpec>& walls_;
+    std::vector<Solid3D> solids_;
+    double tolerance_ = 0;
+};
+
 struct Selection
 {
     std::vector<WallForceWeight> weight; // per particle of the start set
@@ -221,10 +295,12 @@ Selection selectWalls(const std::string& name, const Dictionary& dict,
         throw FatalError(dict.location("walls") + ": keyword 'walls' of " + name +
                          ": the walls are named in system/particleSetupDict, which this case "
                          "does not have");
-    const ParticleSetupSpec spec = readParticleSetupSpec(
+    ParticleSetupSpec spec = readParticleSetupSpec(
         Dictionary::readFile(setupFile), Dictionary::readFile(c.caseDir / "system/sphSchemes"),
         Dictionary::readFile(c.caseDir / "constant/physicalProperties"),
         Dictionary::readFile(c.caseDir / "constant/g"));
+    if constexpr (dim == 3)
+        readSetupSurfaces(spec, c.caseDir);
     const std::vector<WallPart> parts = readWallParts(dict, name, spec.walls);
     const auto selected = [&](std::size_t wall, long edge)
     {
@@ -246,10 +322,19 @@ Selection selectWalls(const std::string& name, const Dictionary& dict,
     s.weight.assign(p.size(), WallForceWeight::Zero());
     const double tolerance = 1e-6 * spec.spacing;
     bool any = false;
+    std::optional<SolidPlacement3D> placement3D;
+    if constexpr (dim == 3)
+        placement3D.emplace(spec);
     for (std::size_t i = 0; i < p.size(); ++i)
     {
         if (isFluid(p.type[i]))
             continue;
+        if (placement3D)
+        {
+            s.weight[i] = placement3D->weight(p.position[i], selected);
+            any = any || s.weight[i] != WallForceWeight::Zero();
+            continue;
+        }
         const Placement at =
             placeSolid(spec.walls, Point2(p.position[i][0], p.position[i][1]), tolerance);
         const bool mine = selected(at.part.wall, at.part.edge);

@@ -26,8 +26,12 @@
 // behind its line gives it; with both edges named the patch counts once.  The
 // pairs near a corner leave a force along a wall of the order of
 // rho g (2h)^2 per unit width at a hydrostatic pressure (the edges' forces
-// must add up to the wall's, so one of them takes it).  In
-// 3D the walls are those of the (x, y) section, extruded in z.  A name
+// must add up to the wall's, so one of them takes it).  In 3D a wall is a
+// solid of particleSetupDict (tank, box, cylinder, stl), each solid
+// particle going to the solid it lies deepest in, and a tank's faces are
+// named by its faceNames (floor, x = min, x = max, z = min, z = max); a
+// particle past an edge or a corner of the cavity is shared by the faces
+// it lies behind, each taking its force's part along its own normal.  A name
 // the case does not have is a FatalError with file:line and the case's
 // walls.  Restarts and runs started again behave as the probes' files
 // (case/Probes.hpp).  Each row is flushed.

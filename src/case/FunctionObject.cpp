@@ -3,15 +3,18 @@
 #include "case/Forces.hpp"
 #include "case/MomentumBudget.hpp"
 #include "case/Probes.hpp"
+#include "case/SetupSurfaces.hpp"
 #include "core/FatalError.hpp"
 #include "dictionary/Dictionary.hpp"
 #include "dictionary/EditDistance.hpp"
 #include "setup/ParticleSetupSpecReader.hpp"
+#include "setup/Solid3D.hpp"
 #include "setup/WallSide.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <memory>
 #include <sstream>
 
 namespace isph
@@ -22,11 +25,29 @@ std::function<std::string(const Vector&)> wallBehindTest(const std::filesystem::
     const auto setupFile = caseDir / "system/particleSetupDict";
     if (!std::filesystem::exists(setupFile))
         return {};
-    const ParticleSetupSpec spec = readParticleSetupSpec(
+    ParticleSetupSpec spec = readParticleSetupSpec(
         Dictionary::readFile(setupFile), Dictionary::readFile(caseDir / "system/sphSchemes"),
         Dictionary::readFile(caseDir / "constant/physicalProperties"),
         Dictionary::readFile(caseDir / "constant/g"));
     const double tolerance = 0.25 * spec.spacing;
+    if constexpr (dim == 3)
+    {
+        // 3D: a point more than dx/4 inside one of the solids.
+        readSetupSurfaces(spec, caseDir);
+        auto walls = std::make_shared<std::vector<WallSpec>>(spec.walls);
+        auto solids = std::make_shared<std::vector<Solid3D>>();
+        const double reach = (spec.dummyLayers + 2) * spec.spacing;
+        for (const WallSpec& w : *walls)
+            solids->emplace_back(w.shape3D, reach);
+        return [walls, solids, tolerance](const Vector& r) -> std::string
+        {
+            const Point3 p(r[0], r[1], r[dim - 1]);
+            for (std::size_t w = 0; w < solids->size(); ++w)
+                if ((*solids)[w].depth(p) > tolerance)
+                    return (*walls)[w].source.name + " (" + (*walls)[w].source.origin + ")";
+            return "";
+        };
+    }
     return [walls = spec.walls, tolerance](const Vector& r) -> std::string
     {
         const Point2 p(r[0], r[1]);
@@ -80,8 +101,9 @@ std::vector<std::unique_ptr<FunctionObject>> readFunctionObjects(const Dictionar
                              "': expected a sub-dictionary { type probes; ... }");
         const Dictionary& dict = functions.subDict(name);
         if (!dict.found("type"))
-            throw FatalError(functions.location(name) + ": function object '" + name +
-                             "': keyword 'type' missing: expected one of (probes forces momentumBudget)");
+            throw FatalError(
+                functions.location(name) + ": function object '" + name +
+                "': keyword 'type' missing: expected one of (probes forces momentumBudget)");
         const std::string type = dict.getWord("type", types);
         if (type == "probes")
             list.push_back(std::make_unique<Probes>(name, dict, c));

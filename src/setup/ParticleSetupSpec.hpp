@@ -48,6 +48,17 @@ struct FluidRegion
     bool clipToWalls = false;
 };
 
+// A 3D tank's faces, in the order of its faceNames.
+enum TankFace
+{
+    tankFloor, // y = min.y
+    tankXMin,
+    tankXMax,
+    tankZMin,
+    tankZMax,
+    tankFaceCount
+};
+
 struct WallSpec
 {
     enum class Shape
@@ -67,10 +78,11 @@ struct WallSpec
     Point2 max = Point2::Zero();
     Shape3D shape3D; // a 3D case's box, tank, cylinder or stl
     // polyline, optional: a name for each edge (points[i] to points[i + 1]),
-    // by which a function object (forces) picks a part of the wall.  The
+    // by which a function object (forces) picks a part of the wall; a tank's
+    // faceNames, the same for its faces in the order TankFace gives.  The
     // particles do not depend on it.  Empty when not given.
     std::vector<std::string> edgeNames;
-    std::string edgeNamesOrigin; // "file:line" of 'edgeNames'
+    std::string edgeNamesOrigin; // "file:line" of 'edgeNames' or 'faceNames'
 };
 
 // A solitary wave on still water as the initial condition (SolitaryWave.hpp).

@@ -224,17 +224,19 @@ FluidRegion readFluidRegion(const Dictionary& fluid, const std::string& name, in
     return region;
 }
 
-// A polyline's edgeNames: one word per edge, no two alike.
-std::vector<std::string> readEdgeNames(const Dictionary& dict, const WallSpec& wall)
+// A polyline's edgeNames (one word per edge) or a tank's faceNames (one
+// word per face), no two alike.
+std::vector<std::string> readPartNames(const Dictionary& dict, const WallSpec& wall,
+                                       const std::string& keyword, std::size_t count,
+                                       const std::string& parts)
 {
     const std::string where =
-        dict.location("edgeNames") + ": keyword 'edgeNames' of " + wall.source.name;
-    const std::vector<std::string> names = dict.get<std::vector<std::string>>("edgeNames");
-    const std::size_t edges = wall.points.empty() ? 0 : wall.points.size() - 1;
-    if (names.size() != edges)
+        dict.location(keyword) + ": keyword '" + keyword + "' of " + wall.source.name;
+    const std::vector<std::string> names = dict.get<std::vector<std::string>>(keyword);
+    if (names.size() != count)
     {
-        throw FatalError(where + ": expected one name for each of its " + std::to_string(edges) +
-                         " edges (points 0-1, 1-2, ...), found " + std::to_string(names.size()));
+        throw FatalError(where + ": expected one name for each of its " + std::to_string(count) +
+                         " " + parts + ", found " + std::to_string(names.size()));
     }
     for (std::size_t i = 0; i < names.size(); ++i)
     {
@@ -242,7 +244,8 @@ std::vector<std::string> readEdgeNames(const Dictionary& dict, const WallSpec& w
         {
             if (names[i] == names[j])
             {
-                throw FatalError(where + ": the name '" + names[i] + "' is given to edges " +
+                throw FatalError(where + ": the name '" + names[i] + "' is given to " +
+                                 keyword.substr(0, keyword.size() - 5) + "s " +
                                  std::to_string(j) + " and " + std::to_string(i));
             }
         }
@@ -270,8 +273,9 @@ void checkWallNamesUnique(const std::vector<WallSpec>& walls)
         add(w.name, w.source.describe());
         for (std::size_t e = 0; e < w.edgeNames.size(); ++e)
         {
-            add(w.edgeNames[e],
-                w.edgeNamesOrigin + ": edge " + std::to_string(e) + " of " + w.source.name);
+            add(w.edgeNames[e], w.edgeNamesOrigin + ": " +
+                                    (w.shape == WallSpec::Shape::tank ? "face " : "edge ") +
+                                    std::to_string(e) + " of " + w.source.name);
         }
     }
 }
@@ -282,61 +286,85 @@ WallSpec readWall(const Dictionary& walls, const std::string& name, int dimensio
     WallSpec wall;
     wall.source = {"wall '" + name + "'", walls.location(name)};
     wall.name = name;
-    withinRegion(wall.source,
-                 [&]
-                 {
-                     if (!walls.isDict(name))
-                     {
-                         throw FatalError(wall.source.describe() +
-                                          ": expected a sub-dictionary { type ...; ... }");
-                     }
-                     const Dictionary& dict = walls.subDict(name);
-                     const std::string type = readType(dict, wall.source, wallTypes(dimension),
-                                                       wallTypes(5 - dimension), dimension);
-                     if (dimension == 3)
-                     {
-                         std::set<std::string> known{"type"};
-                         wall.shape3D = readShape3D(dict, type, known);
-                         wall.shape = type == "box"        ? WallSpec::Shape::box
-                                      : type == "tank"     ? WallSpec::Shape::tank
-                                      : type == "cylinder" ? WallSpec::Shape::cylinder
-                                                           : WallSpec::Shape::stl;
-                         wall.min = point2(wall.shape3D.min);
-                         wall.max = point2(wall.shape3D.max);
-                         if (warnings)
-                         {
-                             dict.warnUnknownKeywords(known, *warnings);
-                         }
-                     }
-                     else if (type == "polyline")
-                     {
-                         wall.shape = WallSpec::Shape::polyline;
-                         wall.points = readPoints(dict, "points");
-                         const std::string fluidSide =
-                             dict.getWordOrDefault("fluidSide", {"left", "right"}, "left");
-                         wall.solidSide = fluidSide == "left" ? SolidSide::right : SolidSide::left;
-                         if (dict.found("edgeNames"))
-                         {
-                             wall.edgeNames = readEdgeNames(dict, wall);
-                             wall.edgeNamesOrigin = dict.location("edgeNames");
-                         }
-                         if (warnings)
-                         {
-                             dict.warnUnknownKeywords({"type", "points", "fluidSide", "edgeNames"},
-                                                      *warnings);
-                         }
-                     }
-                     else
-                     {
-                         wall.shape = WallSpec::Shape::box;
-                         wall.min = point2(dict.get<Eigen::Vector3d>("min"));
-                         wall.max = point2(dict.get<Eigen::Vector3d>("max"));
-                         if (warnings)
-                         {
-                             dict.warnUnknownKeywords({"type", "min", "max"}, *warnings);
-                         }
-                     }
-                 });
+    withinRegion(
+        wall.source,
+        [&]
+        {
+            if (!walls.isDict(name))
+            {
+                throw FatalError(wall.source.describe() +
+                                 ": expected a sub-dictionary { type ...; ... }");
+            }
+            const Dictionary& dict = walls.subDict(name);
+            const std::string type = readType(dict, wall.source, wallTypes(dimension),
+                                              wallTypes(5 - dimension), dimension);
+            if (dimension == 3)
+            {
+                std::set<std::string> known{"type"};
+                wall.shape3D = readShape3D(dict, type, known);
+                wall.shape = type == "box"        ? WallSpec::Shape::box
+                             : type == "tank"     ? WallSpec::Shape::tank
+                             : type == "cylinder" ? WallSpec::Shape::cylinder
+                                                  : WallSpec::Shape::stl;
+                wall.min = point2(wall.shape3D.min);
+                wall.max = point2(wall.shape3D.max);
+                if (dict.found("edgeNames"))
+                {
+                    throw FatalError(dict.location("edgeNames") + ": keyword 'edgeNames' of " +
+                                     wall.source.name +
+                                     ": edges are a 2D polyline's; in 3D a tank "
+                                     "names its faces (faceNames)");
+                }
+                if (dict.found("faceNames"))
+                {
+                    if (wall.shape != WallSpec::Shape::tank)
+                    {
+                        throw FatalError(dict.location("faceNames") + ": keyword 'faceNames' of " +
+                                         wall.source.name + ": only a tank names its faces (a " +
+                                         type + " is one wall, named by its keyword)");
+                    }
+                    wall.edgeNames =
+                        readPartNames(dict, wall, "faceNames", tankFaceCount,
+                                      "faces (floor, x = min, x = max, z = min, z = max)");
+                    wall.edgeNamesOrigin = dict.location("faceNames");
+                    known.insert("faceNames");
+                }
+                if (warnings)
+                {
+                    dict.warnUnknownKeywords(known, *warnings);
+                }
+            }
+            else if (type == "polyline")
+            {
+                wall.shape = WallSpec::Shape::polyline;
+                wall.points = readPoints(dict, "points");
+                const std::string fluidSide =
+                    dict.getWordOrDefault("fluidSide", {"left", "right"}, "left");
+                wall.solidSide = fluidSide == "left" ? SolidSide::right : SolidSide::left;
+                if (dict.found("edgeNames"))
+                {
+                    wall.edgeNames = readPartNames(dict, wall, "edgeNames",
+                                                   wall.points.empty() ? 0 : wall.points.size() - 1,
+                                                   "edges (points 0-1, 1-2, ...)");
+                    wall.edgeNamesOrigin = dict.location("edgeNames");
+                }
+                if (warnings)
+                {
+                    dict.warnUnknownKeywords({"type", "points", "fluidSide", "edgeNames"},
+                                             *warnings);
+                }
+            }
+            else
+            {
+                wall.shape = WallSpec::Shape::box;
+                wall.min = point2(dict.get<Eigen::Vector3d>("min"));
+                wall.max = point2(dict.get<Eigen::Vector3d>("max"));
+                if (warnings)
+                {
+                    dict.warnUnknownKeywords({"type", "min", "max"}, *warnings);
+                }
+            }
+        });
     return wall;
 }
 

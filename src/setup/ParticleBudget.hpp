@@ -5,11 +5,14 @@
 // (1e-9 for 1e-2) then stops with a message naming the keyword instead of
 // filling the machine's memory without a word.
 //
-//   fluid        each fluid region's measure / dx^dim (an area in 2D), plus
-//                the solitary wave's volume above still water, if any
-//   wall, dummy  each wall's measure / dx^(dim-1) (a length in 2D; a block's
-//                perimeter) times its layers, 1 + dummyLayers
+//   fluid        each fluid region's measure / dx^dim (an area in 2D, a
+//                volume in 3D: box, cylinder, what an STL surface encloses),
+//                plus the solitary wave's volume above still water, if any
+//   wall, dummy  each wall's measure / dx^(dim-1) (a length in 2D, a block's
+//                perimeter; an area in 3D, a tank's floor and four sides)
+//                times its layers, 1 + dummyLayers
 //
+// dim is the case's (spec.dimension).
 // Overlapping regions are counted twice and a block's inner layers as if
 // they were as long as its outline; the extra particles of the walls' corner
 // patches are not counted.  For the tutorials the estimate is 0.1-2% below

@@ -6,6 +6,8 @@
 #include "case/SetupSurfaces.hpp"
 #include "core/FatalError.hpp"
 #include "dictionary/Dictionary.hpp"
+#include "io/StlFile.hpp"
+#include "setup/ParticleBudget.hpp"
 #include "setup/ParticleGenerator.hpp"
 #include "setup/ParticleSetupSpecReader.hpp"
 #include "setup/PointGrid.hpp"
@@ -15,6 +17,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <filesystem>
 #include <sstream>
 #include <string>
@@ -334,6 +338,67 @@ TEST(ParticleSetup3D, StlCubeGivesTheParticlesOfTheBox)
         EXPECT_EQ(fromBox.wallId[i], fromStl.wallId[i]);
         EXPECT_NEAR((at(fromBox, i) - at(fromStl, i)).norm(), 0, 1e-12) << i;
     }
+}
+
+// The same cube as a binary STL: 12 triangles on 8 merged corners, enclosing 0.2 m^3.
+TEST(ParticleSetup3D, BinaryStlIsReadAsTheAsciiOne)
+{
+    test::TestDirectory dir;
+    std::string bytes(80, ' ');
+    bytes.replace(0, 10, "binary box");
+    const auto put = [&](const void* data, std::size_t size)
+    { bytes.append(static_cast<const char*>(data), size); };
+    const std::uint32_t count = 12;
+    put(&count, 4);
+    const Eigen::Vector3d lo(0, 0, 0);
+    const Eigen::Vector3d hi(1, 0.5, 0.4);
+    const TriangleMesh ascii = readStlFile(dir.write("ascii.stl", boxStl(lo, hi)));
+    for (const auto& t : ascii.triangles)
+    {
+        const float normal[3] = {0, 0, 0};
+        put(normal, sizeof(normal));
+        for (const int v : t)
+        {
+            const float corner[3] = {static_cast<float>(ascii.vertices[v].x()),
+                                     static_cast<float>(ascii.vertices[v].y()),
+                                     static_cast<float>(ascii.vertices[v].z())};
+            put(corner, sizeof(corner));
+        }
+        const std::uint16_t attributes = 0;
+        put(&attributes, 2);
+    }
+    const TriangleMesh binary = readStlFile(dir.write("binary.stl", bytes));
+    EXPECT_EQ(binary.triangles.size(), 12u);
+    EXPECT_EQ(binary.vertices.size(), 8u);
+    EXPECT_EQ(countEdgeDefects(binary).open, 0u);
+    EXPECT_EQ(countEdgeDefects(binary).overShared, 0u);
+    EXPECT_NEAR(enclosedVolume(binary), 0.2, 1e-7);
+    EXPECT_NEAR(surfaceArea(binary), 2 * (0.5 + 0.2 + 0.4), 1e-6);
+}
+
+TEST(ParticleSetup3D, BudgetIsCheckedIn3D)
+{
+    ISPH_THREE_DIMENSIONAL_SCENE("a 3D tank");
+    std::string text = tankCase();
+    text.replace(text.find("spacing 0.1;"), 12, "spacing 1e-4;");
+    expectParts(errorOf(text), {"system/particleSetupDict:2: keyword 'spacing': 0.0001 m",
+                                "would make about 2.0e11", "maxParticles"});
+    // The estimate: 10 x 5 x 4 fluid; the tank's floor and sides times 4 layers.
+    const ParticleEstimate estimate = estimateParticles(specFromText(tankCase()));
+    EXPECT_NEAR(estimate.fluid, 200, 1e-9);
+    EXPECT_NEAR(estimate.solid, (10 * 4 + 2 * 6 * (10 + 4)) * 4, 1e-9);
+}
+
+TEST(ParticleSetup3D, RegionOutsideTheDomainIsAnError)
+{
+    ISPH_THREE_DIMENSIONAL_SCENE("a 3D tank");
+    std::string text = tankCase("    water { type box; min (0 0 0); max (1 0.5 2.5); }\n");
+    expectParts(errorOf(text), {"system/particleSetupDict:7", "fluid region 'water'", "(1 0.5 2.5)",
+                                "outside the domain (-1 -1 -1) - (2 2 2)"});
+    text = tankCase();
+    text.replace(text.find("max (2 2 2)"), 11, "max (2 2 0.5)");
+    expectParts(errorOf(text),
+                {"wall 'tank'", "particle at", "outside the domain", "enlarge the domain"});
 }
 
 TEST(ParticleSetup3D, OpenStlIsAnErrorNamingItsOpenEdges)

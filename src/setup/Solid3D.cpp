@@ -55,7 +55,7 @@ Solid3D::Solid3D(const Shape3D& shape, double reach) : shape_(shape), reach_(rea
         break;
     }
     case Shape3D::Kind::stl:
-        mesh_ = std::make_shared<TriangleMeshSolid>(shape.mesh, reach);
+        mesh_ = std::make_shared<TriangleMeshSolid>(shape.mesh, 2 * reach);
         lo_ = mesh_->lowerCorner();
         hi_ = mesh_->upperCorner();
         break;
@@ -67,9 +67,10 @@ double Solid3D::depth(const Point3& p) const
     switch (shape_.kind)
     {
     case Shape3D::Kind::box:
-        return depthInBox(p, shape_.min, shape_.max) > 0
-                   ? depthInBox(p, shape_.min, shape_.max)
-                   : -distanceToBox(p, shape_.min, shape_.max);
+    {
+        const double inside = depthInBox(p, shape_.min, shape_.max);
+        return inside > 0 ? inside : -distanceToBox(p, shape_.min, shape_.max);
+    }
     case Shape3D::Kind::tank:
     {
         // The cavity: the inner box, open upwards.
@@ -102,7 +103,9 @@ double Solid3D::depth(const Point3& p) const
     }
     case Shape3D::Kind::stl:
     {
-        const double d = mesh_->distance(p, reach_);
+        // Searched to twice the reach, so that a point deeper than the reach
+        // inside a thick solid comes out deeper than it (not at it).
+        const double d = mesh_->distance(p, 2 * reach_);
         return mesh_->contains(p) ? d : -d;
     }
     }

@@ -3,7 +3,7 @@
 // generator asks of every lattice point near it:
 //
 //   depth(p)     > 0 inside the solid: how far p lies behind its surface
-//                (the distance to the surface, at most `reach` for an STL);
+//                (the distance to the surface; for an STL, at most 2 reach);
 //                <= 0 outside.  Wall particles are the lattice points at
 //                0 < depth <= dx, dummies dx < depth <= (1 + dummyLayers) dx,
 //                so a face on a lattice plane gets its layers at

@@ -6,6 +6,7 @@
 #include "case/SetupSurfaces.hpp"
 #include "core/FatalError.hpp"
 #include "dictionary/Dictionary.hpp"
+#include "io/ParticleFile.hpp"
 #include "io/StlFile.hpp"
 #include "setup/ParticleBudget.hpp"
 #include "setup/ParticleGenerator.hpp"
@@ -18,10 +19,13 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
+#include <fstream>
 #include <sstream>
 #include <string>
+#include <sys/wait.h>
 #include <vector>
 
 using namespace isph;
@@ -340,6 +344,35 @@ TEST(ParticleSetup3D, StlCubeGivesTheParticlesOfTheBox)
     }
 }
 
+// A solid thicker than the layers: its core, deeper than (1 + dummyLayers)
+// dx, stays empty whether it is a box or an STL surface.
+TEST(ParticleSetup3D, ThickStlSolidIsTheBoxSolid)
+{
+    ISPH_THREE_DIMENSIONAL_SCENE("a 3D STL surface");
+    test::TestDirectory dir;
+    dir.write("block.stl", boxStl(Eigen::Vector3d(0.3, 0, 0), Eigen::Vector3d(1.3, 1, 1)));
+    const auto scene = [](const std::string& block)
+    {
+        return "dimension 3; spacing 0.1;\n"
+               "domain { min (-1 -1 -1); max (2 2 2); }\n"
+               "fluid { water { type box; min (0 0 0); max (0.3 0.3 0.3); } }\n"
+               "walls { block { " +
+               block + " } }\n";
+    };
+    const ParticleSet box =
+        generateParticles(specFromText(scene("type box; min (0.3 0 0); max (1.3 1 1);")));
+    const ParticleSet stl =
+        generateParticles(specFromText(scene("type stl; file \"block.stl\";"), dir.path()));
+    // The block's lattice points at most 4 dx deep: 10^3 less the 2^3 core.
+    EXPECT_EQ(box.size() - count(box, ParticleType::fluid), 1000u - 8u);
+    ASSERT_EQ(box.size(), stl.size());
+    for (std::size_t i = 0; i < box.size(); ++i)
+    {
+        EXPECT_EQ(box.type[i], stl.type[i]);
+        EXPECT_NEAR((at(box, i) - at(stl, i)).norm(), 0, 1e-12) << i;
+    }
+}
+
 // The same cube as a binary STL: 12 triangles on 8 merged corners, enclosing 0.2 m^3.
 TEST(ParticleSetup3D, BinaryStlIsReadAsTheAsciiOne)
 {
@@ -491,4 +524,56 @@ TEST(ParticleSetup3D, DimensionMustBeTwoOrThree)
                 {"system/particleSetupDict:2", "'dimension'", "expected 2 or 3", "'4'"});
     expectParts(errorOf("spacing 0.1;\ndimension three;\n"),
                 {"system/particleSetupDict:2", "'dimension'", "expected 2 or 3", "'three'"});
+}
+
+// The program on a 3D case with an STL wall: it reads the surface, writes
+// the particles the library makes, prints 3 components, and stops on a
+// missing surface naming the file and the line.
+TEST(ParticleSetup3D, ProgramBuildsA3DCaseWithAnStlWall)
+{
+    ISPH_THREE_DIMENSIONAL_SCENE("a 3D case");
+    const fs::path program = fs::path(ISPH_BIN_DIR) / "particleSetup";
+    if (!fs::exists(program))
+    {
+        GTEST_SKIP() << program << " is not built";
+    }
+    test::TestDirectory dir;
+    dir.write("constant/geometry/rock.stl",
+              boxStl(Eigen::Vector3d(0.3, 0, 0.1), Eigen::Vector3d(0.5, 0.2, 0.3)));
+    std::string text = tankCase("    water { type box; min (0 0 0); max (1 0.5 0.4); "
+                                "clipToWalls yes; }\n");
+    text.insert(text.rfind("}\n"), "    rock { type stl; file \"constant/geometry/rock.stl\"; }\n");
+    dir.write(setupFile, text);
+    dir.write("system/sphSchemes", "smoothingLengthRatio 1.3;\n");
+    dir.write("constant/physicalProperties", "rho [1 -3 0 0 0 0 0] 1000;\n");
+    dir.write("constant/g", "dimensions [0 1 -2 0 0 0 0]; value (0 -9.81 0);\n");
+    const auto run = [&](const std::string& logName)
+    {
+        const fs::path log = dir.path() / logName;
+        const int status = std::system(
+            (program.string() + " -case " + dir.path().string() + " > " + log.string() + " 2>&1")
+                .c_str());
+        std::ifstream in(log);
+        std::stringstream text;
+        text << in.rdbuf();
+        return std::make_pair(WIFEXITED(status) ? WEXITSTATUS(status) : -1, text.str());
+    };
+    const auto [status, log] = run("log.particleSetup");
+    ASSERT_EQ(status, 0) << log;
+    expectParts(log, {"Bounding box     (-0.35 -0.35 -0.35) - (1.35 0.55 0.75)"});
+    const ParticleFile written = readParticleFile(dir.path() / "0/particles.vtp");
+    const ParticleSet expected = generateParticles(specFromText(text, dir.path()));
+    ASSERT_EQ(written.particles.size(), expected.size());
+    EXPECT_LT(count(expected, ParticleType::fluid), 200u); // the rock took some
+    for (std::size_t i = 0; i < expected.size(); ++i)
+    {
+        EXPECT_EQ(written.particles.type[i], expected.type[i]);
+        EXPECT_NEAR((written.particles.position[i] - expected.position[i]).norm(), 0, 1e-12);
+    }
+
+    fs::remove(dir.path() / "constant/geometry/rock.stl");
+    const auto [brokenStatus, message] = run("log.broken");
+    EXPECT_NE(brokenStatus, 0);
+    expectParts(message, {"FOAM FATAL ERROR", "particleSetupDict:12", "wall 'rock'", "rock.stl",
+                          "no such file"});
 }

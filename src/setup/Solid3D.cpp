@@ -103,10 +103,11 @@ double Solid3D::depth(const Point3& p) const
     }
     case Shape3D::Kind::stl:
     {
-        // Searched to twice the reach, so that a point deeper than the reach
-        // inside a thick solid comes out deeper than it (not at it).
-        const double d = mesh_->distance(p, 2 * reach_);
-        return mesh_->contains(p) ? d : -d;
+        // Outside, no distance is measured: the generator asks only whether
+        // a point is inside and, if so, how deep.  Searched to twice the
+        // reach, so that a point deeper than the reach inside a thick solid
+        // comes out deeper than it (not at it).
+        return mesh_->contains(p) ? mesh_->distance(p, 2 * reach_) : -reach_;
     }
     }
     return 0;

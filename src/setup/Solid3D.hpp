@@ -4,12 +4,11 @@
 //
 //   depth(p)     > 0 inside the solid: how far p lies behind its surface
 //                (the distance to the surface; for an STL, at most 2 reach);
-//                <= 0 outside.  Wall particles are the lattice points at
-//                0 < depth <= dx, dummies dx < depth <= (1 + dummyLayers) dx,
-//                so a face on a lattice plane gets its layers at
-//                (k + 1/2) dx behind it as in 2D, and edges and corners are
-//                filled to the same depth (a lattice point within the kernel's
-//                support of a fluid particle is nearer the surface than that).
+//                <= 0 outside (minus the distance; for an STL just -reach).  Wall particles are the
+//                lattice points at 0 < depth <= dx, dummies dx < depth <= (1 + dummyLayers) dx, so
+//                a face on a lattice plane gets its layers at (k + 1/2) dx behind it as in 2D, and
+//                edges and corners are filled to the same depth (a lattice point within the
+//                kernel's support of a fluid particle is nearer the surface than that).
 //   contains(p)  a fluid region's points: boxes half-open ([min, max)) so
 //                that boxes side by side share no lattice plane, as in 2D.
 //

@@ -17,6 +17,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
@@ -131,6 +132,55 @@ std::string boxStl(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi,
         triangle(faces[f][0], faces[f][2], faces[f][3]);
     }
     s << "endsolid box\n";
+    return s.str();
+}
+
+// A sphere as an ascii STL: an icosahedron whose triangles are split in
+// four `levels` times, the corners pushed out onto the sphere.
+std::string sphereStl(const Eigen::Vector3d& centre, double radius, int levels)
+{
+    const double t = (1 + std::sqrt(5.0)) / 2;
+    std::vector<Eigen::Vector3d> v{{-1, t, 0}, {1, t, 0}, {-1, -t, 0}, {1, -t, 0},
+                                   {0, -1, t}, {0, 1, t}, {0, -1, -t}, {0, 1, -t},
+                                   {t, 0, -1}, {t, 0, 1}, {-t, 0, -1}, {-t, 0, 1}};
+    std::vector<std::array<Eigen::Vector3d, 3>> triangles;
+    const int faces[20][3] = {{0, 11, 5}, {0, 5, 1},  {0, 1, 7},   {0, 7, 10}, {0, 10, 11},
+                              {1, 5, 9},  {5, 11, 4}, {11, 10, 2}, {10, 7, 6}, {7, 1, 8},
+                              {3, 9, 4},  {3, 4, 2},  {3, 2, 6},   {3, 6, 8},  {3, 8, 9},
+                              {4, 9, 5},  {2, 4, 11}, {6, 2, 10},  {8, 6, 7},  {9, 8, 1}};
+    for (const auto& f : faces)
+    {
+        triangles.push_back({v[f[0]].normalized(), v[f[1]].normalized(), v[f[2]].normalized()});
+    }
+    for (int level = 0; level < levels; ++level)
+    {
+        std::vector<std::array<Eigen::Vector3d, 3>> finer;
+        for (const auto& [a, b, c] : triangles)
+        {
+            const Eigen::Vector3d ab = (a + b).normalized();
+            const Eigen::Vector3d bc = (b + c).normalized();
+            const Eigen::Vector3d ca = (c + a).normalized();
+            finer.push_back({a, ab, ca});
+            finer.push_back({ab, b, bc});
+            finer.push_back({ca, bc, c});
+            finer.push_back({ab, bc, ca});
+        }
+        triangles = finer;
+    }
+    std::ostringstream s;
+    s.precision(17);
+    s << "solid sphere\n";
+    for (const auto& triangle : triangles)
+    {
+        s << " facet normal 0 0 0\n  outer loop\n";
+        for (const Eigen::Vector3d& corner : triangle)
+        {
+            const Eigen::Vector3d p = centre + radius * corner;
+            s << "   vertex " << p.x() << ' ' << p.y() << ' ' << p.z() << '\n';
+        }
+        s << "  endloop\n endfacet\n";
+    }
+    s << "endsolid sphere\n";
     return s.str();
 }
 
@@ -341,6 +391,60 @@ TEST(ParticleSetup3D, StlCubeGivesTheParticlesOfTheBox)
         EXPECT_EQ(fromBox.type[i], fromStl.type[i]);
         EXPECT_EQ(fromBox.wallId[i], fromStl.wallId[i]);
         EXPECT_NEAR((at(fromBox, i) - at(fromStl, i)).norm(), 0, 1e-12) << i;
+    }
+}
+
+// A sphere (a curved, slanted surface: the inside by the crossings of a ray)
+// holds its volume of particles, and as a wall keeps the fluid 0.99 dx off.
+TEST(ParticleSetup3D, StlSphereHoldsItsVolume)
+{
+    ISPH_THREE_DIMENSIONAL_SCENE("a 3D STL surface");
+    test::TestDirectory dir;
+    const fs::path file =
+        dir.write("sphere.stl", sphereStl(Eigen::Vector3d(0.5, 0.5, 0.5), 0.3, 3));
+    const TriangleMesh mesh = readStlFile(file);
+    EXPECT_EQ(mesh.triangles.size(), 1280u);
+    EXPECT_EQ(countEdgeDefects(mesh).open, 0u);
+    const std::string region = "dimension 3; spacing 0.02;\n"
+                               "domain { min (-1 -1 -1); max (2 2 2); }\n"
+                               "fluid { ball { type stl; file \"sphere.stl\"; } }\n";
+    const ParticleSet ball = generateParticles(specFromText(region, dir.path()));
+    const double dx3 = std::pow(0.02, 3);
+    const double fluid = static_cast<double>(count(ball, ParticleType::fluid));
+    EXPECT_NEAR(fluid, enclosedVolume(mesh) / dx3, 0.02 * enclosedVolume(mesh) / dx3);
+    EXPECT_NEAR(fluid, 4.0 / 3 * M_PI * std::pow(0.3, 3) / dx3, 0.03 * fluid);
+    for (std::size_t i = 0; i < ball.size(); ++i)
+    {
+        EXPECT_LT((at(ball, i) - Eigen::Vector3d(0.5, 0.5, 0.5)).norm(), 0.3);
+    }
+
+    const std::string wall = "dimension 3; spacing 0.05;\n"
+                             "domain { min (-1 -1 -1); max (2 2 2); }\n"
+                             "fluid { water { type box; min (0 0 0); max (1 1 1); "
+                             "clipToWalls yes; } }\n"
+                             "walls { ball { type stl; file \"sphere.stl\"; } }\n";
+    const ParticleSet p = generateParticles(specFromText(wall, dir.path()));
+    PointGrid3 solid(0.05);
+    for (std::size_t i = 0; i < p.size(); ++i)
+    {
+        if (p.type[i] != static_cast<std::uint8_t>(ParticleType::fluid))
+        {
+            solid.add(at(p, i));
+        }
+    }
+    ASSERT_GT(solid.size(), 0u);
+    for (const std::size_t i : ofType(p, ParticleType::fluid))
+    {
+        const Eigen::Vector3d r = at(p, i);
+        EXPECT_GE((solid.point(solid.nearest(r)) - r).norm(), 0.99 * 0.05);
+        EXPECT_GT((r - Eigen::Vector3d(0.5, 0.5, 0.5)).norm(), 0.3);
+    }
+    for (std::size_t i = 0; i < p.size(); ++i)
+    {
+        if (p.type[i] != static_cast<std::uint8_t>(ParticleType::fluid))
+        {
+            EXPECT_LT((at(p, i) - Eigen::Vector3d(0.5, 0.5, 0.5)).norm(), 0.3);
+        }
     }
 }
 

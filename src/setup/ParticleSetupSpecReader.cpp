@@ -40,9 +40,6 @@ std::string joined(const std::vector<std::string>& words)
     return out;
 }
 
-std::string readType(const Dictionary& region, const GeometrySource& source,
-                     const std::vector<std::string>& allowed);
-
 // The types of fluid regions and walls each dimension takes.
 const std::vector<std::string>& fluidTypes(int dimension)
 {
@@ -62,29 +59,14 @@ bool listed(const std::vector<std::string>& words, const std::string& word)
     return std::find(words.begin(), words.end(), word) != words.end();
 }
 
+int otherDimension(int dimension)
+{
+    return dimension == 3 ? 2 : 3;
+}
+
 std::string dimensional(int dimension)
 {
     return dimension == 3 ? "three-dimensional" : "two-dimensional";
-}
-
-// The region's type, one of allowed (those of the case's dimension; the
-// message lists them, and says so when the type belongs to the other dimension).
-std::string readType(const Dictionary& region, const GeometrySource& source,
-                     const std::vector<std::string>& allowed,
-                     const std::vector<std::string>& otherDimension, int dimension)
-{
-    if (region.found("type"))
-    {
-        const std::string type = region.get<std::string>("type");
-        if (!listed(allowed, type) && listed(otherDimension, type))
-        {
-            throw FatalError(region.location("type") + ": " + source.name + ": type '" + type +
-                             "' is for " + dimensional(5 - dimension) + " cases; this case is " +
-                             dimensional(dimension) + " (dimension " + std::to_string(dimension) +
-                             ") and its types are: " + joined(allowed));
-        }
-    }
-    return readType(region, source, allowed);
 }
 
 // The region's type, one of allowed; the message lists them.
@@ -106,6 +88,26 @@ std::string readType(const Dictionary& region, const GeometrySource& source,
     }
     throw FatalError(region.location("type") + ": " + source.name + ": unknown type '" + type +
                      "'; allowed types: " + joined(allowed));
+}
+
+// The region's type, one of allowed (those of the case's dimension; the
+// message lists them, and says so when the type belongs to the other dimension).
+std::string readType(const Dictionary& region, const GeometrySource& source,
+                     const std::vector<std::string>& allowed,
+                     const std::vector<std::string>& otherDimensionsTypes, int dimension)
+{
+    if (region.found("type"))
+    {
+        const std::string type = region.get<std::string>("type");
+        if (!listed(allowed, type) && listed(otherDimensionsTypes, type))
+        {
+            throw FatalError(region.location("type") + ": " + source.name + ": type '" + type +
+                             "' is for " + dimensional(otherDimension(dimension)) +
+                             " cases; this case is " + dimensional(dimension) + " (dimension " +
+                             std::to_string(dimension) + ") and its types are: " + joined(allowed));
+        }
+    }
+    return readType(region, source, allowed);
 }
 
 // Runs read(); a FatalError from a look-up gets the region's name added.
@@ -180,7 +182,7 @@ FluidRegion readFluidRegion(const Dictionary& fluid, const std::string& name, in
             }
             const Dictionary& dict = fluid.subDict(name);
             const std::string type = readType(dict, region.source, fluidTypes(dimension),
-                                              fluidTypes(5 - dimension), dimension);
+                                              fluidTypes(otherDimension(dimension)), dimension);
             if (dimension == 3)
             {
                 std::set<std::string> known{"type", "clipToWalls"};
@@ -291,8 +293,9 @@ WallSpec readWall(const Dictionary& walls, const std::string& name, int dimensio
                                           ": expected a sub-dictionary { type ...; ... }");
                      }
                      const Dictionary& dict = walls.subDict(name);
-                     const std::string type = readType(dict, wall.source, wallTypes(dimension),
-                                                       wallTypes(5 - dimension), dimension);
+                     const std::string type =
+                         readType(dict, wall.source, wallTypes(dimension),
+                                  wallTypes(otherDimension(dimension)), dimension);
                      if (dimension == 3)
                      {
                          std::set<std::string> known{"type"};

@@ -580,6 +580,26 @@ TEST(ParticleSetup3D, FluidInsideASolidNamesBoth)
 }
 
 // The reader knows both dimensions' types in either build.
+// A misspelt keyword of a 3D shape is warned about; clipToWalls says what it dropped.
+TEST(ParticleSetup3D, UnknownKeywordsAndClippingAreWarnedAbout)
+{
+    ISPH_THREE_DIMENSIONAL_SCENE("a 3D tank");
+    std::string text = tankCase("    water { type box; min (0 0 0); max (1 0.5 0.4); "
+                                "clipToWalls yes; }\n");
+    text.insert(text.rfind("}\n"), "    post { type cylinder; base (0.5 0 0.2); axis (0 1 0); "
+                                   "radius 0.1; height 0.6; hieght 0.6; }\n");
+    std::ostringstream warnings;
+    const ParticleSetupSpec spec =
+        readParticleSetupSpec(Dictionary::readString(text, setupFile), sphSchemes(),
+                              physicalProperties(), gravity(), &warnings);
+    expectParts(warnings.str(), {"unknown keyword 'hieght'", "'height'"});
+    std::ostringstream clipped;
+    const ParticleSet p = generateParticles(spec, &clipped);
+    expectParts(clipped.str(), {"fluid region 'water'", "clipToWalls: dropped",
+                                "inside the solid of wall 'post'"});
+    EXPECT_LT(count(p, ParticleType::fluid), 200u);
+}
+
 TEST(ParticleSetup3D, TypesOfTheOtherDimensionAreErrors)
 {
     expectParts(errorOf(tankCase("    water { type polygon; points ((0 0) (1 0) (1 1)); }\n")),

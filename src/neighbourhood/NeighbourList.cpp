@@ -73,12 +73,38 @@ void NeighbourList::build(ParticleSet& particles, scalar radius, bool dummyRows)
                            });
     };
 
+    // A wall or dummy particle with no fluid in its adjacent cells gets no
+    // row: no fluid particle reaches it, so nothing it would sum matters
+    // (it is dry, P = 0, either way: its density from its own kernel value
+    // alone is further below the free-surface threshold than with its solid
+    // neighbours).  In a 3D tank most of the solid is dry; its rows were most
+    // of the pairs.  fluidBefore[j]: the fluid particles among the sorted
+    // [0, j), so that a range of cells holds fluid iff the count grows over it.
+    fluidBefore_.resize(n + 1);
+    fluidBefore_[0] = 0;
+    for (std::size_t i = 0; i < n; ++i)
+        fluidBefore_[i + 1] = fluidBefore_[i] + (isFluid(type[i]) ? 1 : 0);
+    const auto needsRow = [&](std::size_t i)
+    {
+        if (isFluid(type[i]))
+            return true;
+        if (!dummyRows && type[i] == dummy)
+            return false;
+        bool wet = false;
+        forEachAdjacentRow(grid_, cellStart_, grid_.cellCoordinates(pos[i]), nx,
+                           [&](std::size_t first, std::size_t last)
+                           { wet = wet || fluidBefore_[last] > fluidBefore_[first]; });
+        return wet;
+    };
+
     offsets_.assign(n + 1, 0);
+    rowKept_.assign(n, 0);
 #pragma omp parallel for schedule(dynamic, 256)
     for (std::size_t i = 0; i < n; ++i)
     {
-        if (!dummyRows && type[i] == dummy)
+        if (!needsRow(i))
             continue;
+        rowKept_[i] = 1;
         std::size_t k = 0;
         visit(i, [&](std::size_t) { ++k; });
         offsets_[i + 1] = k;
@@ -91,7 +117,7 @@ void NeighbourList::build(ParticleSet& particles, scalar radius, bool dummyRows)
 #pragma omp parallel for schedule(dynamic, 256)
     for (std::size_t i = 0; i < n; ++i)
     {
-        if (!dummyRows && type[i] == dummy)
+        if (!rowKept_[i])
             continue;
         std::size_t k = offsets_[i];
         visit(i, [&](std::size_t j) { neighbours_[k++] = static_cast<std::int32_t>(j); });
@@ -102,7 +128,8 @@ std::size_t NeighbourList::bytes() const
 {
     return order_.capacity() * sizeof(std::size_t) + cellStart_.capacity() * sizeof(std::size_t) +
            offsets_.capacity() * sizeof(std::size_t) +
-           neighbours_.capacity() * sizeof(std::int32_t);
+           neighbours_.capacity() * sizeof(std::int32_t) +
+           fluidBefore_.capacity() * sizeof(std::uint32_t) + rowKept_.capacity();
 }
 
 } // namespace isph

@@ -19,8 +19,10 @@ class NeighbourList
 {
 public:
     // Sorts `particles` by cell (reordering every field) and lists, for each
-    // particle with needsRow(type) true, its neighbours within `radius`.
-    // Rows of the others are empty (dummy particles need none).
+    // fluid particle and each wall particle (dummy too with dummyRows) with
+    // fluid in its adjacent cells, its neighbours within `radius`.  Rows of
+    // the others are empty: dummy particles need none, and a solid particle
+    // no fluid particle reaches is dry whatever it sums.
     void build(ParticleSet& particles, scalar radius, bool dummyRows = false);
 
     std::size_t size() const { return offsets_.empty() ? 0 : offsets_.size() - 1; }
@@ -52,6 +54,8 @@ private:
     std::vector<std::size_t> cellStart_;
     std::vector<std::size_t> offsets_;
     std::vector<std::int32_t> neighbours_;
+    std::vector<std::uint32_t> fluidBefore_;
+    std::vector<std::uint8_t> rowKept_;
 };
 
 } // namespace isph

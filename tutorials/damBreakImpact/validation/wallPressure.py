@@ -14,8 +14,13 @@ t sqrt(g/H), p/(rho g H)), and prints per sensor:
   second    the onset of the second rise: the first T >= 5 at which p/(rho g H)
             is 0.15 above its lowest value since T = 5 (the overturning jet
             falling back, near 5.9 in the experiment)
+  noise     the RMS of p minus its centred moving mean over 0.1 in T, over
+            3 <= T <= 5.5, in rho g H (the pressure's departure from its own
+            short-time mean on the plateau)
   jumps     the median and 99th percentile of |p_n - p_(n-1)|/(rho g H) over the
-            steps from the sensor's arrival to the end (step-to-step noise)
+            steps from the sensor's arrival to the end (reported; not a noise
+            measure during the impact, where the true pressure rises by a large
+            fraction of rho g H in a step)
 
   wallPressure.py CASE_DIR [--check all|arrival|plateau|second|noise] [--csv FILE]
 The bounds (issue #15's targets): arrival at P1 within 0.1 of the
@@ -123,6 +128,25 @@ def plateau_error(T, p, Te, pe, lo=3.0, hi=5.5):
     return total / weight if weight > 0 else float("nan")
 
 
+def plateau_noise(T, p, lo=3.0, hi=5.5, window=0.1):
+    """RMS of p minus its centred moving mean (the samples within window/2)."""
+    squares = []
+    first = 0
+    last = 0
+    total = 0.0
+    for k in range(len(T)):
+        if T[k] < lo or T[k] > hi:
+            continue
+        while T[first] < T[k] - 0.5 * window:
+            total -= p[first]
+            first += 1
+        while last < len(T) and T[last] <= T[k] + 0.5 * window:
+            total += p[last]
+            last += 1
+        squares.append((p[k] - total / (last - first)) ** 2)
+    return math.sqrt(sum(squares) / len(squares)) if squares else float("nan")
+
+
 def percentile(values, q):
     if not values:
         return float("nan")
@@ -145,7 +169,7 @@ def measure(case):
         jumps = [abs(p[k] - p[k - 1]) for k in range(1, len(p)) if not T[k] < a]
         out[name] = {
             "arrival": a, "arrivalExp": arrival(Te, pe),
-            "plateau": plateau_error(T, p, Te, pe),
+            "plateau": plateau_error(T, p, Te, pe), "noise": plateau_noise(T, p),
             "second": second_rise(T, p), "secondExp": second_rise(Te, pe),
             "jumpMedian": percentile(jumps, 0.5), "jump99": percentile(jumps, 0.99),
             "steps": len(jumps), "T": T, "p": p,
@@ -160,12 +184,14 @@ def main():
     ap.add_argument("--csv")
     a = ap.parse_args()
     m = measure(a.case)
-    print("sensor  arrival (exp)   plateau |p-p_exp|  second rise (exp)  jumps median / 99%  steps")
+    print("sensor  arrival (exp)   plateau |p-p_exp|  noise (RMS)  second rise (exp)  "
+          "jumps median / 99%  steps")
     for s in SENSORS:
         r = m[s]
-        print("%-6s  %5.3f (%5.3f)   %8.4f           %5.3f (%5.3f)      %.4f / %.4f     %d" % (
-            s, r["arrival"], r["arrivalExp"], r["plateau"], r["second"], r["secondExp"],
-            r["jumpMedian"], r["jump99"], r["steps"]))
+        print("%-6s  %5.3f (%5.3f)   %8.4f           %.4f       %5.3f (%5.3f)      "
+              "%.4f / %.4f     %d" % (
+                  s, r["arrival"], r["arrivalExp"], r["plateau"], r["noise"], r["second"],
+                  r["secondExp"], r["jumpMedian"], r["jump99"], r["steps"]))
     if a.csv:
         with open(a.csv, "w") as f:
             f.write("# T p1 p3 p4 (p/(rho g H))\n")

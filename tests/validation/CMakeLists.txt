@@ -200,3 +200,47 @@ if(Python3_FOUND)
       FIXTURES_REQUIRED damBreakImpact_run LABELS validation)
   endforeach()
 endif()
+
+# The 2D/3D check (issue #22): the dam break of tutorials/damBreak in 2D and
+# as a 3D slab 8 dx wide between free-slip side walls, both with free-slip
+# walls, to T = 3.1 (tests/validation/damBreakSlab.sh; some 15 minutes on
+# one thread, most of it the 3D run's 288 000 particles).  Bounds, the
+# issue's: the front's mean |Z_3D - Z_2D| at most 0.03 over
+# 0.5 <= T <= 2.8, the back-wall bed probe's mean difference at most
+# 0.05 rho g a.
+set(ISPH_SLAB_SCRIPT "${CMAKE_CURRENT_SOURCE_DIR}/damBreakSlab.sh")
+set(ISPH_SLAB_WORK "${CMAKE_CURRENT_BINARY_DIR}/damBreakSlab")
+add_test(NAME damBreakSlab.run
+         COMMAND "${ISPH_SLAB_SCRIPT}" run "${PROJECT_SOURCE_DIR}" "${ISPH_BIN_DIR}" "${ISPH_SLAB_WORK}")
+set_tests_properties(damBreakSlab.run PROPERTIES FIXTURES_SETUP damBreakSlab_run
+  LABELS validation ENVIRONMENT OMP_NUM_THREADS=1 TIMEOUT 3600)
+foreach(check front:0.03 bedProbe:0.05)
+  string(REPLACE ":" ";" parts "${check}")
+  list(GET parts 0 name)
+  list(GET parts 1 bound)
+  add_test(NAME damBreakSlab.${name} COMMAND "${ISPH_SLAB_SCRIPT}" ${name} "${ISPH_SLAB_WORK}" ${bound})
+  set_tests_properties(damBreakSlab.${name} PROPERTIES FIXTURES_REQUIRED damBreakSlab_run
+    LABELS validation)
+endforeach()
+
+# Lobovsky et al.'s tank at its real width (issue #22): tutorials/damBreakImpact3D,
+# H/dx = 20 (8000 fluid particles, 75 000 in all), to t sqrt(g/H) = 7 (some
+# 5 minutes on one thread), the sensors on the downstream wall's centreline.
+# The bound, the issue's: plateau mean |p - p_exp| over 3 <= t sqrt(g/H) <= 5.5
+# at most 0.10 rho g H at P3 and P4; the arrival, the second rise and the
+# noise are reported (tutorials/damBreakImpact3D/validation/wallPressure.py).
+if(Python3_FOUND)
+  set(work "${CMAKE_CURRENT_BINARY_DIR}/damBreakImpact3D")
+  add_test(NAME damBreakImpact3D.run
+           COMMAND "${ISPH_DAMBREAK_SCRIPT}" runTutorial "${PROJECT_SOURCE_DIR}" "${ISPH_BIN_DIR}"
+                   "${work}" damBreakImpact3D)
+  set_tests_properties(damBreakImpact3D.run PROPERTIES
+    FIXTURES_SETUP damBreakImpact3D_run LABELS validation ENVIRONMENT OMP_NUM_THREADS=1
+    TIMEOUT 3600)
+  add_test(NAME damBreakImpact3D.plateau
+           COMMAND "${Python3_EXECUTABLE}"
+                   "${work}/tutorials/damBreakImpact3D/validation/wallPressure.py"
+                   "${work}/tutorials/damBreakImpact3D" --check plateau)
+  set_tests_properties(damBreakImpact3D.plateau PROPERTIES
+    FIXTURES_REQUIRED damBreakImpact3D_run LABELS validation)
+endif()

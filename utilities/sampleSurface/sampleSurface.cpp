@@ -114,6 +114,9 @@ int isph::programMain(int argc, char* argv[])
                    "eta = top particle's y + this (default dx/2: the particle's upper edge, so "
                    "that still water of depth d reads d)");
     args.addOption("minNeighbours", "k", "Main-body neighbours for the shoreline (default 4)");
+    args.addOption("stationZ", "z",
+                   "3D: the stations' z, a line along x (default 0); a station's column is "
+                   "the square of the column width round (x, z)");
     return runApplication(
         args, argc, argv,
         [&]
@@ -121,7 +124,7 @@ int isph::programMain(int argc, char* argv[])
             const UtilitySettings settings(args, dictFile,
                                            {"stations", "lengthScale", "xOrigin", "datum",
                                             "columnWidth", "maxGap", "surfaceOffset",
-                                            "minNeighbours", "references"},
+                                            "minNeighbours", "references", "stationZ"},
                                            std::cerr);
             const CaseConstants constants = readCaseConstants(args.caseDir());
             const std::vector<scalar> stations = readStations(settings);
@@ -141,6 +144,7 @@ int isph::programMain(int argc, char* argv[])
                 opt.columnWidth = settings.number("columnWidth", 2 * dx);
                 opt.maxGap = settings.number("maxGap", 2 * constants.smoothingLengthRatio * dx);
                 opt.surfaceOffset = settings.number("surfaceOffset", 0.5 * dx);
+                opt.stationZ = settings.number("stationZ", 0);
                 const std::vector<scalar> eta = surfaceProfile(f.particles, stations, opt);
 
                 SurgeFrontOptions fo;

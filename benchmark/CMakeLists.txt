@@ -1,7 +1,7 @@
-# isphBenchmark: cost per step of the dam break at several resolutions and
-# thread counts (a measurement program, not a test).
-add_executable(isphBenchmark isphBenchmark.cpp)
-target_link_libraries(isphBenchmark PRIVATE isph)
-target_compile_options(isphBenchmark PRIVATE ${ISPH_WARNINGS})
-target_compile_definitions(isphBenchmark PRIVATE ISPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-install(TARGETS isphBenchmark RUNTIME DESTINATION bin)
+# isphBenchmark: cost per step of a tutorial's case (the dam break by
+# default; a 3D case in 3D) at several resolutions and thread counts (a
+# measurement program, not a test).
+isph_program(isphBenchmark DIMENSION_FROM case SOURCES isphBenchmark.cpp)
+foreach(variant isph isph3)
+  target_compile_definitions(isphBenchmark_${variant} PRIVATE ISPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+endforeach()

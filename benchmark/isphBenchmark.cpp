@@ -3,6 +3,8 @@
 // stepped with the library's projection pieces and the tutorial's solver
 // settings, timed per phase with 1 and 2 threads.  See benchmark/README.md.
 #include "case/Application.hpp"
+#include "case/CaseDimension.hpp"
+#include "case/SetupSurfaces.hpp"
 #include "case/RunControl.hpp"
 #include "case/SolverSettings.hpp"
 #include "core/FatalError.hpp"
@@ -86,8 +88,9 @@ void usage()
         << "Usage: isphBenchmark [-case dir] [-sizes 5000,20000,80000] [-threads 1,2]\n"
            "                     [-steps 50] [-warmup 5] [-repeats 3] [-endTime T]\n"
            "                     [-solver PCG] [-preconditioner DIC] [-csv file]\n"
-           "Generates the dam break of -case (tutorials/damBreak) with the fluid particle\n"
-           "counts of -sizes (only the spacing changes, dx = 0.02 sqrt(5000/N)), runs\n"
+           "Generates the case -case (tutorials/damBreak; a 3D case runs in 3D) with the\n"
+           "fluid particle counts of -sizes (only the spacing changes, dx = dx0 (N0/N)^(1/dim)\n"
+           "from the case's spacing dx0 and fluid count N0), runs\n"
            "-warmup steps, then times -steps steps from t = 0, -repeats times (median),\n"
            "with each thread count.  -endTime T also runs the first size to t = T with\n"
            "the largest thread count.  -solver/-preconditioner override system/sphSolution.\n"
@@ -199,8 +202,12 @@ Setup makeSetup(const Options& o, double fluidParticles)
     const Dictionary props = Dictionary::readFile(o.caseDir / "constant/physicalProperties");
     const Dictionary g = Dictionary::readFile(o.caseDir / "constant/g");
     ParticleSetupSpec spec = readParticleSetupSpec(setupDict, schemes, props, g, &std::cerr);
-    // The tutorial's spacing gives its fluid count; N scales as 1/dx^2.
-    spec.spacing = 0.02 * std::sqrt(5000.0 / fluidParticles);
+    readSetupSurfaces(spec, o.caseDir);
+    // The case's own spacing gives its fluid count N0; N scales as dx^-dim,
+    // so dx = dx0 (N0 / N)^(1/dim) (for tutorials/damBreak, 0.02 sqrt(5000 / N)).
+    const double caseFluid =
+        static_cast<double>(generateParticles(spec).count(ParticleType::fluid));
+    spec.spacing *= std::pow(caseFluid / fluidParticles, 1.0 / dim);
     Setup s;
     s.particles = generateParticles(spec);
     s.fluid = s.particles.count(ParticleType::fluid);
@@ -335,7 +342,7 @@ void writeCsv(const fs::path& file, const std::string& solver, const std::vector
 
 } // namespace
 
-int main(int argc, char* argv[])
+int isph::programMain(int argc, char* argv[])
 {
     // As every program: passive waiting unless OMP_WAIT_POLICY is set (so
     // OMP_WAIT_POLICY=active measures the spinning runtime).

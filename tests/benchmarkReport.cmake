@@ -17,6 +17,7 @@ foreach(expected
     "## The preconditioner blockMIC0 alone"
     "## The preconditioner AMG alone"
     "## The whole dam break"
+    "## 3D: Lobovsky's tank at its real width"
     "## Waiting threads"
     "| as it is | passive (the default) |"
     "| + 1 busy | passive, GOMP_SPINCOUNT=10000 |"
@@ -31,8 +32,8 @@ endforeach()
 # Every table row of the step tables has its 13 cells filled.
 string(REGEX MATCHALL "\n\\| [0-9 ]+ \\| [0-9 ]+ \\| [12] \\|[^\n]*" rows "${report}")
 list(LENGTH rows count)
-if(count LESS 12)
-  message(FATAL_ERROR "expected 12 step-table rows (2 sizes x 2 threads x 3 solvers), found ${count}:\n${report}")
+if(count LESS 16)
+  message(FATAL_ERROR "expected 16 step-table rows (2 sizes x 2 threads x 3 solvers, and 3D), found ${count}:\n${report}")
 endif()
 foreach(row IN LISTS rows)
   string(REGEX MATCHALL "\\|" bars "${row}")

@@ -30,8 +30,12 @@ namespace isph
 // fields (66 bytes in 2D), the lattice map and solid grid of the generator
 // (about 80) and the VTK arrays written.  isphFoam: about 1050 bytes: the
 // neighbour lists, the pressure matrix and its factorisation on top.
-inline constexpr double setupBytesPerParticle = 170;
-inline constexpr double solverBytesPerParticle = 1050;
+// In 3D (tank cases, most particles solid): particleSetup about 340 bytes
+// (a tank with a cylinder and an STL wall, 290 876 particles), isphFoam
+// 0.78-1.10 kB (benchmark/report's 3D rows, damBreakImpact3D at 2 000 and
+// 4 000 fluid particles); 1100 is taken.
+inline constexpr double setupBytesPerParticle = dim == 2 ? 170 : 340;
+inline constexpr double solverBytesPerParticle = dim == 2 ? 1050 : 1100;
 
 struct ParticleEstimate
 {

@@ -3,8 +3,9 @@
 # changed, checks each against its pass criteria and writes docs/stability.md.
 #
 # jitterParticles (the disorder cases' helper) is always built, into the
-# programs' folder.  The tests take seconds to a minute each, so they are not
-# in the default suite: registered only with -DISPH_STRESS=ON, label "stress":
+# programs' folder.  The tests take seconds to a minute each (the 3D ones,
+# freeDrop3D and closedTankImpact3D, a few minutes), so they are not in the
+# default suite: registered only with -DISPH_STRESS=ON, label "stress":
 #
 #   cmake -S . -B build -DISPH_STRESS=ON && cmake --build build && ctest --test-dir build -L stress
 #

@@ -299,7 +299,10 @@ Selection selectWalls(const std::string& name, const Dictionary& dict,
         Dictionary::readFile(setupFile), Dictionary::readFile(c.caseDir / "system/sphSchemes"),
         Dictionary::readFile(c.caseDir / "constant/physicalProperties"),
         Dictionary::readFile(c.caseDir / "constant/g"));
-    if constexpr (dim == 3)
+    // A 3D case's walls are solids; a 2D case's polylines in a 3D build (a
+    // section extruded in z, as the unit tests build) are placed as in 2D.
+    const bool solids3D = dim == 3 && spec.dimension == 3;
+    if (solids3D)
         readSetupSurfaces(spec, c.caseDir);
     const std::vector<WallPart> parts = readWallParts(dict, name, spec.walls);
     const auto selected = [&](std::size_t wall, long edge)
@@ -323,7 +326,7 @@ Selection selectWalls(const std::string& name, const Dictionary& dict,
     const double tolerance = 1e-6 * spec.spacing;
     bool any = false;
     std::optional<SolidPlacement3D> placement3D;
-    if constexpr (dim == 3)
+    if (solids3D)
         placement3D.emplace(spec);
     for (std::size_t i = 0; i < p.size(); ++i)
     {

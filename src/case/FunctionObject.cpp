@@ -30,7 +30,7 @@ std::function<std::string(const Vector&)> wallBehindTest(const std::filesystem::
         Dictionary::readFile(caseDir / "constant/physicalProperties"),
         Dictionary::readFile(caseDir / "constant/g"));
     const double tolerance = 0.25 * spec.spacing;
-    if constexpr (dim == 3)
+    if (dim == 3 && spec.dimension == 3)
     {
         // 3D: a point more than dx/4 inside one of the solids.
         readSetupSurfaces(spec, caseDir);

@@ -15,7 +15,12 @@ std::size_t separateFromWalls(ParticleSet& p, const NeighbourList& nl, const Sph
                               scalar minDistance, std::vector<Vector>& push)
 {
     const std::size_t n = p.size();
-    const scalar dmin = minDistance * model.spacing;
+    // minDistance is given for 2D, where the point of a wall line farthest
+    // from its wall particles is sqrt(2)/2 dx from them; on a 3D face (the
+    // middle of four wall particles) it is sqrt(3)/2 dx, so the distance
+    // scales by sqrt(dim/2): 0.75 dx in 2D is 0.92 dx in 3D.  With 0.75 in 3D
+    // the stress suite's 3D drop and impact had fluid 0.2 dx behind a face.
+    const scalar dmin = minDistance * std::sqrt(dim / 2.0) * model.spacing;
     push.assign(n, Vector::Zero());
     std::size_t moved = 0;
 #pragma omp parallel for schedule(dynamic, 128) reduction(+ : moved)

@@ -10,6 +10,9 @@
 // contact, as in MPS' collision model).  Wall particles sit dx/2 behind the
 // wall line, dx apart: minDistance >= sqrt(0.5) (0.71) keeps fluid on the
 // fluid side of the line also between two wall particles; the default 0.75.
+// The value is the 2D one: in 3D the distance applied is sqrt(3/2) times it
+// (0.92 dx for 0.75), the middle of four wall particles of a face being
+// sqrt(3)/2 dx from them.
 // The wallCollision family of system/sphSchemes:
 //   wallCollision { type none; }
 //   wallCollision { type minimumDistance; minDistance 0.75; }

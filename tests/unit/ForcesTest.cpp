@@ -263,7 +263,8 @@ TEST(Forces, AnUnknownWallNamesTheLineAndTheCasesWalls)
     EXPECT_NE(patches.find("patches"), std::string::npos) << patches;
     EXPECT_NE(patches.find("walls"), std::string::npos) << patches;
     const std::string type = errorOf("functions { f { type force; walls (bed); } }", c);
-    EXPECT_NE(type.find("expected one of (probes forces momentumBudget)"), std::string::npos) << type;
+    EXPECT_NE(type.find("expected one of (probes forces momentumBudget)"), std::string::npos)
+        << type;
 
     fs::remove(dir.path() / "system/particleSetupDict");
     const std::string noSetup = errorOf("functions { f { type forces; walls (bed); } }", c);

@@ -8,6 +8,7 @@
 #include "../fuzz/ParticleFileFuzzCase.hpp"
 
 #include "TestDirectory.hpp"
+#include "TwoDimensionalScene.hpp"
 
 #include <gtest/gtest.h>
 
@@ -123,6 +124,7 @@ TEST(FuzzRegression, ParticleFileInputsEndInFatalErrorOrAResult)
 
 TEST(FuzzRegression, ParticleFileSeedsReadBack)
 {
+    ISPH_TWO_DIMENSIONAL_SCENE("the seeds are 2D particle files, which a 3D build refuses");
     // The seeds are particleSetup's own output: each must read without error.
     for (const fs::path& seed : inputsIn({sourceDir / "tests/fuzz/corpus/vtp"}))
     {
@@ -246,6 +248,7 @@ TEST(FuzzRegression, IntegerLookUpsOutsideTheTypeAreAFatalError)
 
 TEST(FuzzRegression, ParticleFileSizesPastWhatTheFileHoldsAreAFatalError)
 {
+    ISPH_TWO_DIMENSIONAL_SCENE("the seeds are 2D particle files, which a 3D build refuses");
     const isph::test::TestDirectory dir;
     const std::string ascii =
         readBytes(sourceDir / "tests/fuzz/corpus/vtp/damBreakTiny-dx0.1-ascii.vtp");

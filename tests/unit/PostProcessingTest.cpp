@@ -26,7 +26,7 @@ namespace
 {
 
 constexpr double dx = 0.02;
-constexpr int up = dim - 1;
+constexpr int up = 1; // y is vertical in 2D and 3D
 
 Vector point(double x, double y)
 {

@@ -13,6 +13,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 using namespace isph;
 
 namespace
@@ -119,7 +121,8 @@ TEST(WallCollision, KeepsFluidOffTheWallAndStopsItsApproach)
     {
         if (p.id[i] == 1)
         {
-            EXPECT_NEAR(p.position[i][1], 0.75 * m.spacing, 1e-12);
+            // 0.75 dx in 2D, sqrt(3/2) times that in 3D (WallCollision.hpp).
+            EXPECT_NEAR(p.position[i][1], 0.75 * std::sqrt(dim / 2.0) * m.spacing, 1e-12);
             EXPECT_NEAR(p.velocity[i][1], 0.0, 1e-12);
             EXPECT_NEAR(p.velocity[i][0], 0.3, 1e-12);
         }

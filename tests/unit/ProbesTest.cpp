@@ -190,5 +190,6 @@ TEST(Probes, BadLocationsAndFieldsNameTheLineAndTheProbe)
         errorOf("functions { w { type probes; fields (p T); probeLocations ((0.5 0.1 0)); } }", c);
     EXPECT_NE(field.find("unknown field 'T': a probe samples (p U)"), std::string::npos) << field;
     const std::string type = errorOf("functions { w { type probe; } }", c);
-    EXPECT_NE(type.find("expected one of (probes forces momentumBudget)"), std::string::npos) << type;
+    EXPECT_NE(type.find("expected one of (probes forces momentumBudget)"), std::string::npos)
+        << type;
 }

@@ -370,7 +370,9 @@ TEST(MemoryGuard, RefusesACaseLargerThanTheAvailableMemory)
     catch (const isph::FatalError& e)
     {
         const std::string m = e.what();
-        EXPECT_NE(m.find("0/particles.vtp: 10000000 particles need about 10.5 GB"),
+        // 1050 bytes a particle in 2D, 1100 in 3D (setup/ParticleBudget.hpp).
+        EXPECT_NE(m.find(std::string("0/particles.vtp: 10000000 particles need about ") +
+                         (isph::dim == 2 ? "10.5" : "11") + " GB"),
                   std::string::npos)
             << m;
         EXPECT_NE(m.find("more than the 2 GB this machine has available"), std::string::npos) << m;

@@ -163,9 +163,9 @@ TEST(SphSchemes, PresetsSelectWhatTheySay)
     EXPECT_EQ(paper.summary, defaults.summary);
 
     const SphSchemes impact = preset("impactFlow");
-    EXPECT_EQ(
-        summaryOf(impact, "freeSurface"),
-        "densityAndDivergence (densityRatio 0.99, positionDivergence 1.5, gapDensityRatio 0)");
+    EXPECT_EQ(summaryOf(impact, "freeSurface"),
+              std::string("densityAndDivergence (densityRatio 0.99, positionDivergence ") +
+                  (dim == 2 ? "1.5" : "2.25") + ", gapDensityRatio 0)"); // 0.75 dim
     EXPECT_EQ(summaryOf(impact, "pressureSource"),
               "densityInvariant (relaxation 1, nearSurface compressionOnly)");
     EXPECT_EQ(summaryOf(impact, "shifting"), "fickian (coefficient 0.05, maxShift 0.2)");

@@ -4,6 +4,7 @@
 #include "neighbourhood/CellGrid.hpp"
 
 #include <array>
+#include <cmath>
 
 namespace isph
 {
@@ -70,6 +71,8 @@ SurgeFront findSurgeFront(const ParticleSet& particles, const SurgeFrontOptions&
 {
     if (options.minNeighbours < 0)
         throw FatalError("surge front: minNeighbours must not be negative");
+    if (!std::isnan(options.lineZ) && !(options.lineWidth > 0))
+        throw FatalError("surge front: the line's width must be positive");
     const std::vector<int> count = countFluidNeighbours(particles, options.radius);
     SurgeFront front;
     for (std::size_t i = 0; i < particles.size(); ++i)
@@ -80,6 +83,9 @@ SurgeFront findSurgeFront(const ParticleSet& particles, const SurgeFrontOptions&
         if (count[i] < options.minNeighbours)
             continue;
         ++front.mainBody;
+        if (dim == 3 && !std::isnan(options.lineZ) &&
+            std::abs(particles.position[i][dim - 1] - options.lineZ) > 0.5 * options.lineWidth)
+            continue;
         const scalar x = particles.position[i][0] + options.offset;
         if (!front.found || x > front.x)
         {

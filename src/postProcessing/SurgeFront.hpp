@@ -6,6 +6,7 @@
 #include "particles/ParticleSet.hpp"
 
 #include <cstddef>
+#include <limits>
 #include <vector>
 
 namespace isph
@@ -19,6 +20,12 @@ struct SurgeFrontOptions
     // on the particle's leading edge, so that the column at rest has its
     // front at x = a exactly (the particles' centres are at a - dx/2).
     scalar offset = 0;
+    // 3D: the front on a line along x, at this z (NaN: across the whole
+    // width, the largest x of any main-body particle): only main-body
+    // particles with |z - lineZ| <= lineWidth/2 may lead.  Their neighbours
+    // are counted over the whole width.
+    scalar lineZ = std::numeric_limits<scalar>::quiet_NaN();
+    scalar lineWidth = 0;
 };
 
 struct SurgeFront

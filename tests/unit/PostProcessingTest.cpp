@@ -13,6 +13,8 @@
 #include "postProcessing/SurfaceProfile.hpp"
 #include "postProcessing/SurgeFront.hpp"
 
+#include "ThreeDimensionalScene.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -411,4 +413,39 @@ TEST(DynamicPressure, AddedArraysKeepTheSolverFields)
     EXPECT_EQ(back.extraScalars.at("solverExtra"), original.extraScalars.at("solverExtra"));
     EXPECT_EQ(back.extraScalars.size(), 3u); // solverExtra + the two added, once each
     fs::remove_all(dir);
+}
+
+TEST(SurgeFront, OnALineAcrossTheWidthIn3D)
+{
+    ISPH_THREE_DIMENSIONAL_SCENE("a front that differs across the width");
+    // Two blocks of fluid 10 dx deep: the one at z < 0.1 reaches x = 0.4, the
+    // one at z >= 0.1 x = 0.2.  Across the width the front is the farther;
+    // on the line z = 0.15 the nearer one.
+    ParticleSet p;
+    for (int k = 0; k < 10; ++k)
+        for (int j = 0; j < 5; ++j)
+        {
+            const double z = (k + 0.5) * dx;
+            const double reach = z < 0.1 ? 0.4 : 0.2;
+            for (int i = 0; (i + 0.5) * dx < reach; ++i)
+            {
+                Vector r = Vector::Zero();
+                r[0] = (i + 0.5) * dx;
+                r[1] = (j + 0.5) * dx;
+                r[dim - 1] = z;
+                p.add(r, ParticleType::fluid, label(p.size()));
+            }
+        }
+    SurgeFrontOptions o;
+    o.radius = 2.6 * dx;
+    const SurgeFront across = findSurgeFront(p, o);
+    ASSERT_TRUE(across.found);
+    EXPECT_NEAR(across.x, 0.4 - 0.5 * dx, 1e-12);
+    o.lineZ = 0.15;
+    o.lineWidth = 2 * dx;
+    const SurgeFront line = findSurgeFront(p, o);
+    ASSERT_TRUE(line.found);
+    EXPECT_NEAR(line.x, 0.2 - 0.5 * dx, 1e-12);
+    o.lineWidth = 0;
+    EXPECT_THROW(findSurgeFront(p, o), FatalError);
 }

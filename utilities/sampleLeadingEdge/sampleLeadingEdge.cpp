@@ -73,6 +73,9 @@ int isph::programMain(int argc, char* argv[])
     args.addOption("g", "value", "Gravity (m/s^2); default |value| of constant/g");
     args.addOption("minNeighbours", "k", "Fluid neighbours a main-body particle needs (default 4)");
     args.addOption("radius", "length", "Neighbour radius (default the kernel radius 2h)");
+    args.addOption("lineZ", "z",
+                   "3D: the front on the line along x at this z (default: across the whole width)");
+    args.addOption("lineWidth", "length", "3D: the width of that line's strip (default 2 dx)");
     args.addOption("frontOffset", "length",
                    "Added to the leading particle's x (default dx/2: its leading edge)");
     args.addOption("normalisation", "paper|martinMoyce",
@@ -88,7 +91,8 @@ int isph::programMain(int argc, char* argv[])
         {
             const UtilitySettings settings(args, dictFile,
                                            {"a", "H", "g", "minNeighbours", "radius", "frontOffset",
-                                            "normalisation", "reference", "compareUpTo"},
+                                            "lineZ", "lineWidth", "normalisation", "reference",
+                                            "compareUpTo"},
                                            std::cerr);
             const CaseConstants constants = readCaseConstants(args.caseDir());
             DamBreakScales scales;
@@ -109,6 +113,7 @@ int isph::programMain(int argc, char* argv[])
 
             std::vector<double> times, xs, TmmSim, Zsim;
             double radiusUsed = 0, offsetUsed = 0;
+            std::string lineText = dim == 3 ? ", across the whole width" : "";
             std::ostringstream table;
             table.precision(8);
             for (const TimeDirectory& t : args.selectedTimes())
@@ -119,6 +124,15 @@ int isph::programMain(int argc, char* argv[])
                 opt.radius = settings.number("radius", 2 * constants.smoothingLengthRatio * dx);
                 opt.minNeighbours = int(minNeighbours);
                 opt.offset = settings.number("frontOffset", 0.5 * dx);
+                opt.lineZ = settings.number("lineZ", std::numeric_limits<double>::quiet_NaN());
+                opt.lineWidth = settings.number("lineWidth", 2 * dx);
+                if (dim == 3 && !std::isnan(opt.lineZ))
+                {
+                    std::ostringstream line;
+                    line << ", on the line z = " << opt.lineZ << " (a strip " << opt.lineWidth
+                         << " m wide)";
+                    lineText = line.str();
+                }
                 radiusUsed = opt.radius;
                 offsetUsed = opt.offset;
                 const SurgeFront front = findSurgeFront(f.particles, opt);
@@ -147,7 +161,7 @@ int isph::programMain(int argc, char* argv[])
             head << "# sampleLeadingEdge: surge front of the dam break\n"
                  << "# x: largest x of the fluid particles with >= " << int(minNeighbours)
                  << " fluid neighbours within " << radiusUsed << " m, plus " << offsetUsed
-                 << " m (the particle's leading edge)\n"
+                 << " m (the particle's leading edge)" << lineText << "\n"
                  << "# a = " << scales.a << " m, H = " << scales.H << " m, g = " << scales.g
                  << " m/s^2, n = sqrt(H/a) = " << scales.n() << "\n"
                  << "# normalisation " << normalisationName(norm) << ": "

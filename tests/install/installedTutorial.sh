@@ -56,7 +56,9 @@ for f in bin/isphFoam bin/particleSetup bin/sampleLeadingEdge bin/dynamicPressur
          tutorials/damBreak/Allrun tutorials/damBreak/Allclean tutorials/damBreak/README.md \
          tutorials/damBreak/system/controlDict tutorials/damBreak/constant/g \
          tutorials/damBreak/plot/leadingEdge.gp tutorials/damBreak/validation \
-         tutorials/hydrostaticTank/Allrun tutorials/solitaryWaveRunup/Allrun; do
+         tutorials/hydrostaticTank/Allrun tutorials/solitaryWaveRunup/Allrun \
+         tutorials/hydrostaticTank3D/Allrun tutorials/damBreakImpact3D/Allrun \
+         tutorials/damBreakImpact3D/validation/wallPressure.py; do
     [ -e "$prefix/$f" ] || fail "the install has no $f"
 done
 for f in bin/isphFoam tutorials/damBreak/Allrun tutorials/damBreak/Allclean; do

@@ -131,6 +131,13 @@ TEST(HydrostaticTank3D, CoarseTankStaysStillAndLoadsItsWall)
               << " (t = " << s.when << "), L2(p) = " << s.pressureL2 << "\n";
     EXPECT_LT(s.pressureL2, 0.10);
     EXPECT_NEAR(startForceX(c) / (0.5 * rho * g * H * H * width), 1.0, 0.01);
+
+    // A utility on the 3D case runs its 3D build: particlesToCsv writes z and Uz.
+    ASSERT_EQ(c.run("particlesToCsv", "-latestTime"), 0) << c.log("particlesToCsv");
+    std::ifstream csv(c.dir() / "postProcessing/particlesToCsv/0.3.csv");
+    std::string header;
+    std::getline(csv, header);
+    EXPECT_EQ(header.rfind("id,type,x,y,z,Ux,Uy,Uz,", 0), 0u) << header;
 }
 
 TEST(HydrostaticTank3D, AForceOnAFaceTheTankDoesNotNameListsItsFaces)

@@ -82,3 +82,15 @@ add_test(NAME study.solitaryTurbulence
                  --out "${CMAKE_CURRENT_BINARY_DIR}/report/solitaryTurbulence.md")
 set_tests_properties(study.solitaryTurbulence PROPERTIES LABELS study TIMEOUT 7200
                      ENVIRONMENT OMP_NUM_THREADS=2)
+
+# The run-up law at d/20 (issue #24): tutorials/solitaryWaveRunup once per
+# wave height of Synolakis' table (H/d = 0.25-0.60), R/d against the
+# laboratory's; the report, runupLaw.dat and runupLaw.png in
+# <build>/tests/studies/report (tutorials/solitaryWaveRunup/README.md quotes
+# the run of the script itself).  Six runs of about 6 minutes on one thread.
+add_test(NAME study.runupLaw
+         COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/runupLaw"
+                 --bin "${ISPH_BIN_DIR}" --work "${CMAKE_CURRENT_BINARY_DIR}/runupLaw"
+                 --out "${CMAKE_CURRENT_BINARY_DIR}/report/runupLaw.md")
+set_tests_properties(study.runupLaw PROPERTIES LABELS study TIMEOUT 7200
+                     ENVIRONMENT "OMP_NUM_THREADS=1;OMP_WAIT_POLICY=passive")

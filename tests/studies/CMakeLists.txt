@@ -87,7 +87,8 @@ set_tests_properties(study.solitaryTurbulence PROPERTIES LABELS study TIMEOUT 72
 # wave height of Synolakis' table (H/d = 0.25-0.60), R/d against the
 # laboratory's; the report, runupLaw.dat and runupLaw.png in
 # <build>/tests/studies/report (tutorials/solitaryWaveRunup/README.md quotes
-# the run of the script itself).  Six runs of about 6 minutes on one thread.
+# the run of the script itself).  Six runs of about 4.5 minutes each on one
+# thread (1532 s in all, measured on a shared machine).
 add_test(NAME study.runupLaw
          COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/runupLaw"
                  --bin "${ISPH_BIN_DIR}" --work "${CMAKE_CURRENT_BINARY_DIR}/runupLaw"

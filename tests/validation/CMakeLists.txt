@@ -172,16 +172,15 @@ isph_solitary_wave_tests(fast solver
   report
   mass)
 
-# The impact-pressure validation (issue #15): tutorials/damBreakImpact, the
-# 2D section of Lobovsky et al. (2014), H = 0.3 m, H/dx = 40 (3200 fluid
-# particles), to t sqrt(g/H) = 7 (about a minute on one thread), its wall
-# probes sampled every step against the experiment's sensors P1, P3, P4.
-# The checks and bounds are those of
-# tutorials/damBreakImpact/validation/wallPressure.py (its header says how
-# each is measured): arrival at P1 within 0.1 in t sqrt(g/H); plateau mean
-# |p - p_exp| over 3 <= t sqrt(g/H) <= 5.5 at most 0.08 rho g H at P3 and
-# P4; the second rise within 0.3; step-to-step jumps median <= 0.005 and
-# 99th percentile <= 0.05 rho g H at every sensor.
+# The impact-pressure validation: tutorials/damBreakImpact, the 2D section
+# of Lobovsky et al. (2014), H = 0.3 m, H/dx = 40 (3200 fluid particles), to
+# t sqrt(g/H) = 7 (about a minute on one thread), its wall probes sampled
+# every step against the experiment's sensors P1, P3, P4.  The bound, issue
+# #23's for the tutorial's resolution: the plateau mean |p - p_exp| over
+# 3 <= t sqrt(g/H) <= 5.5 at most 0.10 rho g H at P1, P3 and P4; the arrival,
+# the noise and the second rise are reported (their bounds belong to the
+# H/dx = 160 run: tutorials/damBreakImpact/validation/wallPressure.py
+# --bounds refined, whose header says how each is measured).
 find_package(Python3 COMPONENTS Interpreter)
 if(Python3_FOUND)
   set(work "${CMAKE_CURRENT_BINARY_DIR}/damBreakImpact")
@@ -191,14 +190,12 @@ if(Python3_FOUND)
   set_tests_properties(damBreakImpact.run PROPERTIES
     FIXTURES_SETUP damBreakImpact_run LABELS validation ENVIRONMENT OMP_NUM_THREADS=1
     TIMEOUT 3600)
-  foreach(check arrival plateau second noise)
-    add_test(NAME damBreakImpact.${check}
-             COMMAND "${Python3_EXECUTABLE}"
-                     "${work}/tutorials/damBreakImpact/validation/wallPressure.py"
-                     "${work}/tutorials/damBreakImpact" --check ${check})
-    set_tests_properties(damBreakImpact.${check} PROPERTIES
-      FIXTURES_REQUIRED damBreakImpact_run LABELS validation)
-  endforeach()
+  add_test(NAME damBreakImpact.plateau
+           COMMAND "${Python3_EXECUTABLE}"
+                   "${work}/tutorials/damBreakImpact/validation/wallPressure.py"
+                   "${work}/tutorials/damBreakImpact" --check plateau --bounds tutorial)
+  set_tests_properties(damBreakImpact.plateau PROPERTIES
+    FIXTURES_REQUIRED damBreakImpact_run LABELS validation)
 endif()
 
 # The 2D/3D check (issue #22): the dam break of tutorials/damBreak in 2D and

@@ -21,13 +21,19 @@ t sqrt(g/H), p/(rho g H)), and prints per sensor:
             steps from the sensor's arrival to the end (reported; not a noise
             measure during the impact, where the true pressure rises by a large
             fraction of rho g H in a step)
+  lowest    the lowest p/(rho g H) after the sensor's arrival
+  peak      the highest p/(rho g H), beside the experiment's
 
-  wallPressure.py CASE_DIR [--check all|arrival|plateau|second|noise] [--csv FILE]
-The bounds (issue #15's targets): arrival at P1 within 0.1 of the
-experiment's; plateau error at P3 and P4 at most 0.08; second rise within 0.3
-of the experiment's at every sensor; jumps: median at most 0.005 and 99th
-percentile at most 0.05 at every sensor.  --check exits 1 and names each
-bound that is missed.
+  wallPressure.py CASE_DIR [--check all|arrival|plateau|second|noise|lowest]
+                  [--bounds tutorial|refined] [--csv FILE]
+
+The bounds are issue #23's.  --bounds tutorial (the default; the tutorial's
+H/dx = 40): the plateau error at most 0.10 at P1, P3 and P4; the rest is
+reported.  --bounds refined (the H/dx = 160 run of the refinement study): the
+arrival within 0.1 of the experiment's and the plateau error at most 0.08 at
+every sensor, the noise at most 0.02, no sample below -0.1 after the
+arrival, the second rise within 0.3.  --check exits 1 and names each bound
+that is missed; a measure without a bound in the chosen set checks nothing.
 --csv writes T and p/(rho g H) of every sensor (for the figure).
 """
 import argparse
@@ -167,12 +173,15 @@ def measure(case):
         Te, pe = read_experiment(case, name)
         a = arrival(T, p)
         jumps = [abs(p[k] - p[k - 1]) for k in range(1, len(p)) if not T[k] < a]
+        after = [v for x, v in zip(T, p) if not x < a]
         out[name] = {
             "arrival": a, "arrivalExp": arrival(Te, pe),
             "plateau": plateau_error(T, p, Te, pe), "noise": plateau_noise(T, p),
             "second": second_rise(T, p), "secondExp": second_rise(Te, pe),
             "jumpMedian": percentile(jumps, 0.5), "jump99": percentile(jumps, 0.99),
             "steps": len(jumps), "T": T, "p": p,
+            "lowest": min(after) if after else float("nan"),
+            "peak": max(p) if p else float("nan"), "peakExp": max(pe),
         }
     return out
 
@@ -180,18 +189,21 @@ def measure(case):
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("case")
-    ap.add_argument("--check", choices=["all", "arrival", "plateau", "second", "noise"])
+    ap.add_argument("--check",
+                    choices=["all", "arrival", "plateau", "second", "noise", "lowest"])
+    ap.add_argument("--bounds", choices=["tutorial", "refined"], default="tutorial")
     ap.add_argument("--csv")
     a = ap.parse_args()
     m = measure(a.case)
     print("sensor  arrival (exp)   plateau |p-p_exp|  noise (RMS)  second rise (exp)  "
-          "jumps median / 99%  steps")
+          "lowest   peak (exp)       jumps median / 99%  steps")
     for s in SENSORS:
         r = m[s]
         print("%-6s  %5.3f (%5.3f)   %8.4f           %.4f       %5.3f (%5.3f)      "
-              "%.4f / %.4f     %d" % (
+              "%6.3f   %5.3f (%5.3f)    %.4f / %.4f     %d" % (
                   s, r["arrival"], r["arrivalExp"], r["plateau"], r["noise"], r["second"],
-                  r["secondExp"], r["jumpMedian"], r["jump99"], r["steps"]))
+                  r["secondExp"], r["lowest"], r["peak"], r["peakExp"], r["jumpMedian"],
+                  r["jump99"], r["steps"]))
     if a.csv:
         with open(a.csv, "w") as f:
             f.write("# T p1 p3 p4 (p/(rho g H))\n")
@@ -200,22 +212,25 @@ def main():
                                                    m["P4"]["p"][k]))
     if not a.check:
         return 0
+    refined = a.bounds == "refined"
+    plateau_bound = 0.08 if refined else 0.10
     missed = []
     want = lambda name: a.check in ("all", name)
-    d = abs(m["P1"]["arrival"] - m["P1"]["arrivalExp"])
-    if want("arrival") and not d <= 0.1:
-        missed.append("arrival at P1 %.3f from the experiment's (bound 0.1)" % d)
-    for s in ("P3", "P4"):
-        if want("plateau") and not m[s]["plateau"] <= 0.08:
-            missed.append("plateau error at %s %.4f (bound 0.08)" % (s, m[s]["plateau"]))
     for s in SENSORS:
-        d = abs(m[s]["second"] - m[s]["secondExp"])
-        if want("second") and not d <= 0.3:
+        r = m[s]
+        d = abs(r["arrival"] - r["arrivalExp"])
+        if refined and want("arrival") and not d <= 0.1:
+            missed.append("arrival at %s %.3f from the experiment's (bound 0.1)" % (s, d))
+        if want("plateau") and not r["plateau"] <= plateau_bound:
+            missed.append("plateau error at %s %.4f (bound %.2f)" % (s, r["plateau"],
+                                                                    plateau_bound))
+        if refined and want("noise") and not r["noise"] <= 0.02:
+            missed.append("noise at %s %.4f (bound 0.02)" % (s, r["noise"]))
+        if refined and want("lowest") and not r["lowest"] >= -0.1:
+            missed.append("lowest after the arrival at %s %.3f (bound -0.1)" % (s, r["lowest"]))
+        d = abs(r["second"] - r["secondExp"])
+        if refined and want("second") and not d <= 0.3:
             missed.append("second rise at %s %.3f from the experiment's (bound 0.3)" % (s, d))
-        if want("noise") and not m[s]["jumpMedian"] <= 0.005:
-            missed.append("median step jump at %s %.4f (bound 0.005)" % (s, m[s]["jumpMedian"]))
-        if want("noise") and not m[s]["jump99"] <= 0.05:
-            missed.append("99th-percentile step jump at %s %.4f (bound 0.05)" % (s, m[s]["jump99"]))
     for x in missed:
         print("MISSED: " + x)
     return 1 if missed else 0

@@ -10,15 +10,39 @@
 namespace isph
 {
 
-std::size_t DensityThresholdDetector::detect(ParticleSet& p, const NeighbourList&) const
+bool WallWettingTest::dry(const ParticleSet& p, const NeighbourList& nl, std::size_t w) const
+{
+    if (mode_ == Mode::density)
+        return p.density[w] < beta_ * rho0_;
+    const scalar r2max = kernel_.radius() * kernel_.radius();
+    scalar fluid = 0;
+    scalar solid = mass_ * kernel_.W(0);
+    for (const std::int32_t* it = nl.begin(w); it != nl.end(w); ++it)
+    {
+        const auto b = static_cast<std::size_t>(*it);
+        const scalar r2 = (p.position[w] - p.position[b]).squaredNorm();
+        if (r2 >= r2max)
+            continue;
+        (isFluid(p.type[b]) ? fluid : solid) += mass_ * kernel_.W(std::sqrt(r2));
+    }
+    const scalar open = rho0_ - solid;
+    if (open < 0.01 * rho0_)
+        return p.density[w] < beta_ * rho0_;
+    return fluid < beta_ * open;
+}
+
+std::size_t DensityThresholdDetector::detect(ParticleSet& p, const NeighbourList& nl) const
 {
     const std::size_t n = p.size();
     const auto dummy = static_cast<std::uint8_t>(ParticleType::dummy);
+    const auto wall = static_cast<std::uint8_t>(ParticleType::wall);
     std::size_t fluidOnSurface = 0;
 #pragma omp parallel for schedule(static) reduction(+ : fluidOnSurface)
     for (std::size_t a = 0; a < n; ++a)
     {
-        const bool surface = p.type[a] != dummy && p.density[a] < threshold_;
+        const bool surface =
+            p.type[a] != dummy &&
+            (walls_ && p.type[a] == wall ? walls_->dry(p, nl, a) : p.density[a] < threshold_);
         p.freeSurface[a] = surface ? 1 : 0;
         if (surface && isFluid(p.type[a]))
             ++fluidOnSurface;
@@ -37,13 +61,28 @@ scalar readDensityRatio(const ModelCoefficients& c)
     return beta;
 }
 
+// `walls density|fluidFraction`: none for density (the detectors' own test).
+std::optional<WallWettingTest> readWallTest(const ModelCoefficients& c, scalar beta,
+                                            const SphModel& m)
+{
+    const std::string walls = c.getWord("walls", {"density", "fluidFraction"}, "density");
+    if (walls == "density")
+        return std::nullopt;
+    return WallWettingTest(WallWettingTest::Mode::fluidFraction, beta, m.rho0, m.kernel, m.mass);
+}
+
 const ModelTable<FreeSurfaceDetector, const SphModel&>& detectorTable()
 {
     static const ModelTable<FreeSurfaceDetector, const SphModel&> table(
         "freeSurface", "densityThreshold",
         {{"densityThreshold",
           [](const ModelCoefficients& c, const SphModel& m) -> std::unique_ptr<FreeSurfaceDetector>
-          { return std::make_unique<DensityThresholdDetector>(readDensityRatio(c), m.rho0); }},
+          {
+              const scalar beta = readDensityRatio(c);
+              const auto walls = readWallTest(c, beta, m);
+              return walls ? std::make_unique<DensityThresholdDetector>(beta, m.rho0, *walls)
+                           : std::make_unique<DensityThresholdDetector>(beta, m.rho0);
+          }},
          {"densityAndDivergence",
           [](const ModelCoefficients& c, const SphModel& m) -> std::unique_ptr<FreeSurfaceDetector>
           {
@@ -56,8 +95,8 @@ const ModelTable<FreeSurfaceDetector, const SphModel&>& detectorTable()
               const scalar gap = c.get<double>("gapDensityRatio", 0.0);
               c.require(gap >= 0 && gap <= beta, "gapDensityRatio", "a value in [0, densityRatio]",
                         gap);
-              return std::make_unique<DensityAndDivergenceDetector>(beta, m.rho0, divergence,
-                                                                    m.kernel, m.mass, gap);
+              return std::make_unique<DensityAndDivergenceDetector>(
+                  beta, m.rho0, divergence, m.kernel, m.mass, gap, readWallTest(c, beta, m));
           }}});
     return table;
 }
@@ -91,14 +130,19 @@ std::size_t DensityAndDivergenceDetector::detect(ParticleSet& p, const Neighbour
 {
     const std::size_t n = p.size();
     const auto dummy = static_cast<std::uint8_t>(ParticleType::dummy);
+    const auto wall = static_cast<std::uint8_t>(ParticleType::wall);
     std::size_t fluidOnSurface = 0;
 #pragma omp parallel for schedule(dynamic, 256) reduction(+ : fluidOnSurface)
     for (std::size_t a = 0; a < n; ++a)
     {
         // The sum is only needed where the density test fires (a few percent).
         const bool surface =
-            p.type[a] != dummy && p.density[a] < threshold_ &&
-            (p.density[a] < gapFloor_ || positionDivergence(p, nl, a) < divergenceThreshold_);
+            p.type[a] == dummy ? false
+                               : (walls_ && p.type[a] == wall
+                                      ? walls_->dry(p, nl, a)
+                                      : p.density[a] < threshold_ &&
+                                            (p.density[a] < gapFloor_ ||
+                                             positionDivergence(p, nl, a) < divergenceThreshold_));
         p.freeSurface[a] = surface ? 1 : 0;
         if (surface && isFluid(p.type[a]))
             ++fluidOnSurface;

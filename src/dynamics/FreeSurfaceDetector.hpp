@@ -1,15 +1,19 @@
 #pragma once
 // Which particles get the free-surface (Dirichlet, P = 0) condition: the
 // freeSurface family of system/sphSchemes,
-//   freeSurface { type densityThreshold; densityRatio 0.99; }
+//   freeSurface { type densityThreshold; densityRatio 0.99; walls density; }
 //   freeSurface { type densityAndDivergence; densityRatio 0.99; positionDivergence 1.5;
-//                 gapDensityRatio 0; }
+//                 gapDensityRatio 0; walls density; }
 // the reference paper's density test, and the density test confirmed by the
-// divergence of position.
+// divergence of position.  `walls` says when a wall particle is dry
+// (WallWettingTest below): `density` (the default) by the same density
+// test, `fluidFraction` by the share of its support's open part that the
+// fluid fills.
 #include "core/Types.hpp"
 #include "kernels/SmoothingKernel.hpp"
 
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -20,6 +24,49 @@ struct ParticleSet;
 class NeighbourList;
 class Dictionary;
 struct SphModel;
+
+// When a wall particle is dry (P = 0).  A wall particle's support is part
+// solid (its wall, the dummy layers, other walls at an edge or a corner),
+// the rest open to the fluid.
+//   density:       rho_w < beta rho0, the fluid particles' test.  How much of
+//                  the open part must hold fluid then depends on how much of
+//                  the support is solid: on a flat face (solid about 0.75 of
+//                  rho0, Wendland C2, h = 1.5 dx, 3D) the fluid must fill 92%
+//                  of it at beta = 0.98, at a tank's vertical edge (solid
+//                  0.94) 66%.  The edge's wall particle at the water line
+//                  was wet with a third of its open part dry (rho 983, P =
+//                  47.6 Pa in hydrostaticTank3D), pushed the water's top
+//                  corner particle inwards at 0.14 m/s^2, and the particle
+//                  below it, its density at beta rho0, flickered between wet
+//                  and dry until the corner blew up (8% of sqrt(gH)).
+//   fluidFraction: sum_fluid m W < beta (rho0 - sum_solid m W), the solid sum
+//                  with the particle's own m W(0): dry unless the fluid fills
+//                  beta of the open part, wherever the wall particle sits.  A
+//                  wall particle whose support is all solid (rho0 - solid
+//                  below 1% of rho0) keeps the density test.
+class WallWettingTest
+{
+public:
+    enum class Mode
+    {
+        density,
+        fluidFraction
+    };
+    WallWettingTest(Mode mode, scalar beta, scalar rho0, const SmoothingKernel& kernel, scalar mass)
+        : mode_(mode), beta_(beta), rho0_(rho0), kernel_(kernel), mass_(mass)
+    {
+    }
+    // Whether wall particle w is dry (its density computed).
+    bool dry(const ParticleSet& particles, const NeighbourList& neighbours, std::size_t w) const;
+    Mode mode() const { return mode_; }
+
+private:
+    Mode mode_;
+    scalar beta_;
+    scalar rho0_;
+    SmoothingKernel kernel_;
+    scalar mass_;
+};
 
 class FreeSurfaceDetector
 {
@@ -49,12 +96,17 @@ class DensityThresholdDetector final : public FreeSurfaceDetector
 {
 public:
     DensityThresholdDetector(scalar beta, scalar rho0) : beta_(beta), threshold_(beta * rho0) {}
+    DensityThresholdDetector(scalar beta, scalar rho0, const WallWettingTest& walls)
+        : beta_(beta), threshold_(beta * rho0), walls_(walls)
+    {
+    }
     std::size_t detect(ParticleSet& particles, const NeighbourList& neighbours) const override;
     scalar densityRatio() const override { return beta_; }
 
 private:
     scalar beta_;
     scalar threshold_;
+    std::optional<WallWettingTest> walls_; // none: the density test
 };
 
 // The density test alone also fires inside the fluid: in a disordered flow
@@ -84,9 +136,11 @@ class DensityAndDivergenceDetector final : public FreeSurfaceDetector
 public:
     DensityAndDivergenceDetector(scalar beta, scalar rho0, scalar divergenceThreshold,
                                  const SmoothingKernel& kernel, scalar mass,
-                                 scalar gapDensityRatio = 0)
+                                 scalar gapDensityRatio = 0,
+                                 std::optional<WallWettingTest> walls = std::nullopt)
         : beta_(beta), threshold_(beta * rho0), gapFloor_(gapDensityRatio * rho0),
-          divergenceThreshold_(divergenceThreshold), kernel_(kernel), mass_(mass), rho0_(rho0)
+          divergenceThreshold_(divergenceThreshold), kernel_(kernel), mass_(mass), rho0_(rho0),
+          walls_(walls)
     {
     }
     std::size_t detect(ParticleSet& particles, const NeighbourList& neighbours) const override;
@@ -105,6 +159,7 @@ private:
     SmoothingKernel kernel_;
     scalar mass_;
     scalar rho0_;
+    std::optional<WallWettingTest> walls_; // none: the density (and divergence) test
 };
 
 } // namespace isph

@@ -12,6 +12,7 @@
 //  - a particle taken out altogether leaves its neighbours at 0.88 rho0:
 //    interior by default, on the surface (pressure relief) with a gap floor
 //    of 0.97.
+#include "LatticeTank.hpp"
 #include "TestModel.hpp"
 
 #include "TwoDimensionalScene.hpp"
@@ -149,4 +150,60 @@ TEST(FreeSurfaceDetector, AMissingParticleLeavesPressureReliefBelowTheGapFloor)
     EXPECT_EQ(p.freeSurface[neighbour], 0);
     block.divergenceDetector(0.97).detect(p, block.neighbours);
     EXPECT_EQ(p.freeSurface[neighbour], 1);
+}
+
+// The wall test `walls fluidFraction` on a block of water against a left
+// wall and on a floor (3 solid layers, Wendland C2, h = 1.5 dx): the floor
+// under the water and the left wall two rows and more below the surface are
+// wet, the left wall at the top row's level dry, and each decision is the rule of
+// WallWettingTest (fluid < beta (rho0 - solid), the sums over the support
+// taken here pair by pair).
+TEST(FreeSurfaceDetector, AWallParticleIsWetWhenTheWaterFillsItsOpenSupport)
+{
+    const scalar dx = 0.01;
+    const SphModel m = test::wendlandModel(dx);
+    const int rows = 12;
+    ParticleSet p = test::tankBlock(dx, {10, rows, 6}, 3, m);
+    NeighbourList nl;
+    nl.build(p, m.kernel.radius());
+    computeSummationDensity(p, nl, m);
+    const scalar beta = 0.98;
+    DensityThresholdDetector(
+        beta, m.rho0,
+        WallWettingTest(WallWettingTest::Mode::fluidFraction, beta, m.rho0, m.kernel, m.mass))
+        .detect(p, nl);
+    const scalar top = (rows - 0.5) * dx; // the top row of water
+    int wet = 0, dry = 0;
+    for (std::size_t w = 0; w < p.size(); ++w)
+    {
+        if (p.type[w] != static_cast<std::uint8_t>(ParticleType::wall))
+            continue;
+        scalar fluid = 0, solid = 0;
+        for (std::size_t b = 0; b < p.size(); ++b)
+        {
+            const scalar r = (p.position[w] - p.position[b]).norm();
+            if (r >= m.kernel.radius())
+                continue;
+            (isFluid(p.type[b]) ? fluid : solid) += m.mass * m.kernel.W(r);
+        }
+        const bool expectDry = fluid < beta * (m.rho0 - solid);
+        EXPECT_EQ(p.freeSurface[w] == 1, expectDry) << "wall particle at y = " << p.position[w][1];
+        // The left wall beside the water, the floor under it (away from the
+        // block's open right side).
+        const scalar x = p.position[w][0], y = p.position[w][1];
+        const bool leftWall = std::abs(x + 0.5 * dx) < 1e-9 && y > 0;
+        const bool floor = std::abs(y + 0.5 * dx) < 1e-9 && x > 0 && x < 7 * dx;
+        if ((leftWall && y < top - 1.5 * dx) || floor)
+        {
+            EXPECT_EQ(p.freeSurface[w], 0) << "under water at y = " << y;
+            ++wet;
+        }
+        if (leftWall && y > top - 0.5 * dx)
+        {
+            EXPECT_EQ(p.freeSurface[w], 1) << "at or above the top row, y = " << y;
+            ++dry;
+        }
+    }
+    EXPECT_GT(wet, 0);
+    EXPECT_GT(dry, 0);
 }

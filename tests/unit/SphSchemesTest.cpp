@@ -58,7 +58,7 @@ std::string summaryOf(const SphSchemes& s, const std::string& family)
 TEST(SphSchemes, AnEmptyFileIsTheReferencePapersScheme)
 {
     const SphSchemes s = SphSchemes::read(schemesFrom(""), isph::test::latticeModel());
-    EXPECT_EQ(summaryOf(s, "freeSurface"), "densityThreshold (densityRatio 0.99)");
+    EXPECT_EQ(summaryOf(s, "freeSurface"), "densityThreshold (densityRatio 0.99, walls density)");
     EXPECT_EQ(summaryOf(s, "pressureSource"), "densityInvariant (relaxation 1, nearSurface full)");
     EXPECT_EQ(summaryOf(s, "surfacePressureGradient"), "symmetric");
     EXPECT_EQ(summaryOf(s, "shifting"), "none");
@@ -79,9 +79,9 @@ TEST(SphSchemes, EachModelReadsItsOwnCoefficients)
                     "wallCollision { type minimumDistance; }\n"
                     "wallShear { type slip; }\n"),
         isph::test::latticeModel());
-    EXPECT_EQ(
-        summaryOf(s, "freeSurface"),
-        "densityAndDivergence (densityRatio 0.99, positionDivergence 1.2, gapDensityRatio 0)");
+    EXPECT_EQ(summaryOf(s, "freeSurface"),
+              "densityAndDivergence (densityRatio 0.99, positionDivergence 1.2, gapDensityRatio 0, "
+              "walls density)");
     EXPECT_EQ(summaryOf(s, "pressureSource"), "mixed (densityWeight 0.1, nearSurface full)");
     EXPECT_EQ(summaryOf(s, "shifting"), "fickian (coefficient 0.02, maxShift 0.2)");
     EXPECT_EQ(summaryOf(s, "wallCollision"), "minimumDistance (minDistance 0.75)");
@@ -136,6 +136,20 @@ TEST(SphSchemes, OldFlatKeywordSaysWhereItMoved)
     EXPECT_NE(typo.find("did you mean 'shifting'"), std::string::npos) << typo;
 }
 
+TEST(SphSchemes, WallWettingTestIsAWordOfTheFreeSurfaceModel)
+{
+    const SphSchemes s = SphSchemes::read(
+        schemesFrom(
+            "freeSurface { type densityThreshold; densityRatio 0.98; walls fluidFraction; }"),
+        isph::test::latticeModel());
+    EXPECT_EQ(summaryOf(s, "freeSurface"),
+              "densityThreshold (densityRatio 0.98, walls fluidFraction)");
+    const std::string e = errorOf("\nfreeSurface { type densityAndDivergence; walls wet; }\n");
+    EXPECT_NE(e.find("system/sphSchemes:"), std::string::npos) << e;
+    EXPECT_NE(e.find("walls"), std::string::npos) << e;
+    EXPECT_NE(e.find("fluidFraction"), std::string::npos) << e;
+}
+
 TEST(SphSchemes, CoefficientOutOfRangeNamesTheRange)
 {
     EXPECT_NE(errorOf("pressureSource { type densityInvariant; relaxation 0; }")
@@ -165,7 +179,7 @@ TEST(SphSchemes, PresetsSelectWhatTheySay)
     const SphSchemes impact = preset("impactFlow");
     EXPECT_EQ(summaryOf(impact, "freeSurface"),
               std::string("densityAndDivergence (densityRatio 0.99, positionDivergence ") +
-                  (dim == 2 ? "1.5" : "2.25") + ", gapDensityRatio 0)"); // 0.75 dim
+                  (dim == 2 ? "1.5" : "2.25") + ", gapDensityRatio 0, walls density)"); // 0.75 dim
     EXPECT_EQ(summaryOf(impact, "pressureSource"),
               "densityInvariant (relaxation 1, nearSurface compressionOnly)");
     EXPECT_EQ(summaryOf(impact, "shifting"), "fickian (coefficient 0.05, maxShift 0.2)");
@@ -174,14 +188,16 @@ TEST(SphSchemes, PresetsSelectWhatTheySay)
     EXPECT_EQ(summaryOf(still, "pressureSource"),
               "mixed (densityWeight 0.05, nearSurface compressionOnly)");
     EXPECT_EQ(summaryOf(still, "surfacePressureGradient"), "corrected");
-    EXPECT_EQ(summaryOf(still, "freeSurface"), "densityThreshold (densityRatio 0.98)");
+    EXPECT_EQ(summaryOf(still, "freeSurface"),
+              "densityThreshold (densityRatio 0.98, walls density)");
     const KernelModel k =
         readKernelModel(schemesFrom("#includeEtc \"caseDicts/sphSchemes/stillWater\"\n"));
     EXPECT_EQ(k.type, SmoothingKernel::Type::wendlandC2);
 
     const SphSchemes wave = preset("breakingWave");
     EXPECT_EQ(summaryOf(wave, "shifting"), "fickian (coefficient 0.05, maxShift 0.2)");
-    EXPECT_EQ(summaryOf(wave, "freeSurface"), "densityThreshold (densityRatio 0.99)");
+    EXPECT_EQ(summaryOf(wave, "freeSurface"),
+              "densityThreshold (densityRatio 0.99, walls density)");
 }
 
 // After a preset, the same type merges keyword by keyword; another type
@@ -226,7 +242,7 @@ TEST(SphSchemes, IncludeEtcSearchesTheProjectDirFirst)
     ASSERT_FALSE(dirs.empty());
     EXPECT_EQ(dirs.front(), std::filesystem::weakly_canonical(dir / "etc"));
     EXPECT_EQ(summaryOf(s, "shifting"), "none");
-    EXPECT_EQ(summaryOf(s, "freeSurface"), "densityThreshold (densityRatio 0.99)");
+    EXPECT_EQ(summaryOf(s, "freeSurface"), "densityThreshold (densityRatio 0.99, walls density)");
 }
 
 // The pressure solver and its preconditioner are paired in one table.

@@ -163,7 +163,7 @@ TEST(FreeSurfaceDetector, AWallParticleIsWetWhenTheWaterFillsItsOpenSupport)
     const scalar dx = 0.01;
     const SphModel m = test::wendlandModel(dx);
     const int rows = 12;
-    ParticleSet p = test::tankBlock(dx, {10, rows, 6}, 3, m);
+    ParticleSet p = test::tankBlock(dx, {10, rows, 10}, 3, m);
     NeighbourList nl;
     nl.build(p, m.kernel.radius());
     computeSummationDensity(p, nl, m);
@@ -190,9 +190,12 @@ TEST(FreeSurfaceDetector, AWallParticleIsWetWhenTheWaterFillsItsOpenSupport)
         EXPECT_EQ(p.freeSurface[w] == 1, expectDry) << "wall particle at y = " << p.position[w][1];
         // The left wall beside the water, the floor under it (away from the
         // block's open right side).
+        // In 3D, away from the block's open sides across z as well.
         const scalar x = p.position[w][0], y = p.position[w][1];
-        const bool leftWall = std::abs(x + 0.5 * dx) < 1e-9 && y > 0;
-        const bool floor = std::abs(y + 0.5 * dx) < 1e-9 && x > 0 && x < 7 * dx;
+        const bool awayInZ =
+            dim == 2 || (p.position[w][dim - 1] > 3 * dx && p.position[w][dim - 1] < 7 * dx);
+        const bool leftWall = std::abs(x + 0.5 * dx) < 1e-9 && y > 0 && awayInZ;
+        const bool floor = std::abs(y + 0.5 * dx) < 1e-9 && x > 0 && x < 7 * dx && awayInZ;
         if ((leftWall && y < top - 1.5 * dx) || floor)
         {
             EXPECT_EQ(p.freeSurface[w], 0) << "under water at y = " << y;

@@ -12,20 +12,19 @@ namespace isph
 
 bool WallWettingTest::dry(const ParticleSet& p, const NeighbourList& nl, std::size_t w) const
 {
-    if (mode_ == Mode::density)
-        return p.density[w] < beta_ * rho0_;
+    // The solid's part is what the summation density holds besides the fluid's.
     const scalar r2max = kernel_.radius() * kernel_.radius();
     scalar fluid = 0;
-    scalar solid = mass_ * kernel_.W(0);
     for (const std::int32_t* it = nl.begin(w); it != nl.end(w); ++it)
     {
         const auto b = static_cast<std::size_t>(*it);
-        const scalar r2 = (p.position[w] - p.position[b]).squaredNorm();
-        if (r2 >= r2max)
+        if (!isFluid(p.type[b]))
             continue;
-        (isFluid(p.type[b]) ? fluid : solid) += mass_ * kernel_.W(std::sqrt(r2));
+        const scalar r2 = (p.position[w] - p.position[b]).squaredNorm();
+        if (r2 < r2max)
+            fluid += mass_ * kernel_.W(std::sqrt(r2));
     }
-    const scalar open = rho0_ - solid;
+    const scalar open = rho0_ - (p.density[w] - fluid);
     if (open < 0.01 * rho0_)
         return p.density[w] < beta_ * rho0_;
     return fluid < beta_ * open;
@@ -68,7 +67,7 @@ std::optional<WallWettingTest> readWallTest(const ModelCoefficients& c, scalar b
     const std::string walls = c.getWord("walls", {"density", "fluidFraction"}, "density");
     if (walls == "density")
         return std::nullopt;
-    return WallWettingTest(WallWettingTest::Mode::fluidFraction, beta, m.rho0, m.kernel, m.mass);
+    return WallWettingTest(beta, m.rho0, m.kernel, m.mass);
 }
 
 const ModelTable<FreeSurfaceDetector, const SphModel&>& detectorTable()

@@ -40,28 +40,23 @@ struct SphModel;
 //                  below it, its density at beta rho0, flickered between wet
 //                  and dry until the corner blew up (8% of sqrt(gH)).
 //   fluidFraction: sum_fluid m W < beta (rho0 - sum_solid m W), the solid sum
-//                  with the particle's own m W(0): dry unless the fluid fills
-//                  beta of the open part, wherever the wall particle sits.  A
-//                  wall particle whose support is all solid (rho0 - solid
-//                  below 1% of rho0) keeps the density test.
+//                  (rho_w minus the fluid's part, the particle's own m W(0)
+//                  in it): dry unless the fluid fills beta of the open part,
+//                  wherever the wall particle sits.  A wall particle whose
+//                  support is all solid (rho0 - solid below 1% of rho0)
+//                  keeps the density test.
+// WallWettingTest is the fluidFraction test; `density` needs none.
 class WallWettingTest
 {
 public:
-    enum class Mode
-    {
-        density,
-        fluidFraction
-    };
-    WallWettingTest(Mode mode, scalar beta, scalar rho0, const SmoothingKernel& kernel, scalar mass)
-        : mode_(mode), beta_(beta), rho0_(rho0), kernel_(kernel), mass_(mass)
+    WallWettingTest(scalar beta, scalar rho0, const SmoothingKernel& kernel, scalar mass)
+        : beta_(beta), rho0_(rho0), kernel_(kernel), mass_(mass)
     {
     }
-    // Whether wall particle w is dry (its density computed).
+    // Whether wall particle w is dry (its summation density computed).
     bool dry(const ParticleSet& particles, const NeighbourList& neighbours, std::size_t w) const;
-    Mode mode() const { return mode_; }
 
 private:
-    Mode mode_;
     scalar beta_;
     scalar rho0_;
     SmoothingKernel kernel_;

@@ -168,9 +168,7 @@ TEST(FreeSurfaceDetector, AWallParticleIsWetWhenTheWaterFillsItsOpenSupport)
     nl.build(p, m.kernel.radius());
     computeSummationDensity(p, nl, m);
     const scalar beta = 0.98;
-    DensityThresholdDetector(
-        beta, m.rho0,
-        WallWettingTest(WallWettingTest::Mode::fluidFraction, beta, m.rho0, m.kernel, m.mass))
+    DensityThresholdDetector(beta, m.rho0, WallWettingTest(beta, m.rho0, m.kernel, m.mass))
         .detect(p, nl);
     const scalar top = (rows - 0.5) * dx; // the top row of water
     int wet = 0, dry = 0;

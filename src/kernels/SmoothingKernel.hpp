@@ -6,9 +6,39 @@
 
 #include <cmath>
 #include <string>
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 namespace isph
 {
+
+namespace kernelDetail
+{
+// max(x, floor) and (q < 1 ? a : b) without a branch.  GCC turns neither
+// std::max nor a ternary on doubles into a branch-free instruction here
+// (it compares and jumps), so on x86-64 they are spelled with SSE2's maxsd
+// and a compare mask; elsewhere the plain forms stand in.
+inline scalar atLeast(scalar x, scalar floor)
+{
+#if defined(__SSE2__)
+    return _mm_cvtsd_f64(_mm_max_sd(_mm_set_sd(x), _mm_set_sd(floor)));
+#else
+    return x > floor ? x : floor;
+#endif
+}
+
+inline scalar belowOne(scalar q, scalar a, scalar b)
+{
+#if defined(__SSE2__)
+    const __m128d mask = _mm_cmplt_sd(_mm_set_sd(q), _mm_set_sd(1.0));
+    return _mm_cvtsd_f64(
+        _mm_or_pd(_mm_and_pd(mask, _mm_set_sd(a)), _mm_andnot_pd(mask, _mm_set_sd(b))));
+#else
+    return q < 1 ? a : b;
+#endif
+}
+} // namespace kernelDetail
 
 class SmoothingKernel
 {
@@ -29,26 +59,26 @@ public:
     scalar h() const { return h_; }
     scalar radius() const { return 2 * h_; }
 
+    // The kernel and its derivatives are written without branches on r:
+    // each piece is evaluated and one is selected, and beyond the support
+    // the outer piece's factor max(0, .) makes the value exactly zero.  In
+    // a flowing particle cloud which piece a pair falls in is random, and a
+    // branch on it was mispredicted about every third pair (the dam break's
+    // density sweep ran three times slower at t = 0.32 s than on the start
+    // lattice with the same instructions).  Inside the support the values
+    // are those of the piecewise formulas to the last bit.
     scalar W(scalar r) const
     {
         const scalar q = r * invH_;
         if (type_ == Type::cubicSpline)
         {
-            if (q < 1)
-                return sigma_ * (1 - 1.5 * q * q + 0.75 * q * q * q);
-            if (q < 2)
-            {
-                const scalar s = 2 - q;
-                return sigma_ * 0.25 * s * s * s;
-            }
-            return 0;
+            const scalar s = kernelDetail::atLeast(2 - q, 0);
+            const scalar inner = sigma_ * (1 - 1.5 * q * q + 0.75 * q * q * q);
+            const scalar outer = sigma_ * 0.25 * s * s * s;
+            return kernelDetail::belowOne(q, inner, outer);
         }
-        if (q < 2)
-        {
-            const scalar s = 1 - 0.5 * q;
-            return sigma_ * s * s * s * s * (2 * q + 1);
-        }
-        return 0;
+        const scalar s = kernelDetail::atLeast(1 - 0.5 * q, 0);
+        return sigma_ * s * s * s * s * (2 * q + 1);
     }
 
     scalar dWdr(scalar r) const
@@ -56,21 +86,13 @@ public:
         const scalar q = r * invH_;
         if (type_ == Type::cubicSpline)
         {
-            if (q < 1)
-                return sigma_ * invH_ * (-3 * q + 2.25 * q * q);
-            if (q < 2)
-            {
-                const scalar s = 2 - q;
-                return -sigma_ * invH_ * 0.75 * s * s;
-            }
-            return 0;
+            const scalar s = kernelDetail::atLeast(2 - q, 0);
+            const scalar inner = sigma_ * invH_ * (-3 * q + 2.25 * q * q);
+            const scalar outer = -sigma_ * invH_ * 0.75 * s * s;
+            return kernelDetail::belowOne(q, inner, outer);
         }
-        if (q < 2)
-        {
-            const scalar s = 1 - 0.5 * q;
-            return -sigma_ * invH_ * 5 * q * s * s * s;
-        }
-        return 0;
+        const scalar s = kernelDetail::atLeast(1 - 0.5 * q, 0);
+        return -sigma_ * invH_ * 5 * q * s * s * s;
     }
 
     // dW/dr / r, so that grad_a W_ab = gradientFactor(r) r_ab.  Written in q
@@ -84,21 +106,15 @@ public:
         const scalar c = sigma_ * invH_ * invH_;
         if (type_ == Type::cubicSpline)
         {
-            if (q < 1)
-                return c * (-3 + 2.25 * q);
-            if (q < 2)
-            {
-                const scalar s = 2 - q;
-                return -c * 0.75 * s * s / q;
-            }
-            return 0;
+            const scalar s = kernelDetail::atLeast(2 - q, 0);
+            const scalar inner = c * (-3 + 2.25 * q);
+            // q < 1 selects the inner piece: the outer one divides by
+            // max(q, 1) so that it is finite at q = 0 too.
+            const scalar outer = -c * 0.75 * s * s / kernelDetail::atLeast(q, 1);
+            return kernelDetail::belowOne(q, inner, outer);
         }
-        if (q < 2)
-        {
-            const scalar s = 1 - 0.5 * q;
-            return -c * 5 * s * s * s;
-        }
-        return 0;
+        const scalar s = kernelDetail::atLeast(1 - 0.5 * q, 0);
+        return -c * 5 * s * s * s;
     }
 
     // grad_a W_ab for r_ab = r_a - r_b at distance r > 0.

@@ -4,8 +4,8 @@
 // settings, timed per phase with 1 and 2 threads.  See benchmark/README.md.
 #include "case/Application.hpp"
 #include "case/CaseDimension.hpp"
-#include "case/SetupSurfaces.hpp"
 #include "case/RunControl.hpp"
+#include "case/SetupSurfaces.hpp"
 #include "case/SolverSettings.hpp"
 #include "core/FatalError.hpp"
 #include "dictionary/Dictionary.hpp"
@@ -169,7 +169,7 @@ double containerBytes(const SolverFields& f, const PressureSolverControls& c)
                    capacityBytes(p.id) + capacityBytes(p.wallId) + capacityBytes(p.freeSurface);
     bytes += capacityBytes(f.oldPosition) + capacityBytes(f.oldVelocity) +
              capacityBytes(f.acceleration) + capacityBytes(f.source);
-    bytes += static_cast<double>(f.neighbours.bytes());
+    bytes += static_cast<double>(f.neighbours.bytes() + f.support.bytes());
     const SparseMatrix& A = f.poisson.matrix();
     const double rows = static_cast<double>(A.rows());
     const double nnz = static_cast<double>(A.nonZeros());

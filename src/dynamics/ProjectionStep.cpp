@@ -123,7 +123,7 @@ void solveDensityCorrection(SolverFields& f, const SphModel& model, const SphSch
     ParticleSet& p = f.particles;
     {
         ScopedTimer timer(f.times.assembly);
-        schemes.densityCorrection->compute(p, f.neighbours, model, dt, f.source);
+        schemes.densityCorrection->compute(p, f.support, model, dt, f.source);
         f.poisson.setSource(f.source);
     }
     {
@@ -138,9 +138,9 @@ void solveDensityCorrection(SolverFields& f, const SphModel& model, const SphSch
     f.savedPressure = p.pressure;
     const std::vector<std::uint8_t> flags = p.freeSurface;
     f.poisson.distribute(p);
-    schemes.wallPressure->apply(p, f.neighbours, model, f.wallPressure);
-    computePressureGradient(p, f.neighbours, model, f.positionCorrection);
-    schemes.surfacePressureGradient->apply(p, f.neighbours, model, f.positionCorrection);
+    schemes.wallPressure->apply(p, f.support, model, f.wallPressure);
+    computePressureGradient(p, f.support, model, f.positionCorrection);
+    schemes.surfacePressureGradient->apply(p, f.support, model, f.positionCorrection);
     p.pressure.swap(f.savedPressure);
     p.freeSurface = flags;
 }
@@ -150,9 +150,13 @@ void solvePressure(SolverFields& f, const SphModel& model, const SphSchemes& sch
                    PressureSolver& solver, scalar dt, StepReport& report)
 {
     ParticleSet& p = f.particles;
+    {
+        ScopedTimer timer(f.times.neighbours);
+        f.support.keepWithin(f.neighbours, p.position, model.kernel.radius());
+    }
     double sweepStart = omp_get_wtime();
-    computeSummationDensity(p, f.neighbours, model);
-    report.freeSurfaceParticles = schemes.freeSurface->detect(p, f.neighbours);
+    computeSummationDensity(p, f.support, model);
+    report.freeSurfaceParticles = schemes.freeSurface->detect(p, f.support);
 
     // Over the interior fluid at or above beta rho0: below it, a particle the
     // surface detector kept interior misses part of its support (see
@@ -171,10 +175,10 @@ void solvePressure(SolverFields& f, const SphModel& model, const SphSchemes& sch
 
     {
         ScopedTimer timer(f.times.assembly);
-        schemes.pressureSource->compute(p, f.neighbours, model, dt, f.source);
+        schemes.pressureSource->compute(p, f.support, model, dt, f.source);
         if (schemes.freeSurfacePressure)
-            schemes.freeSurfacePressure->compute(p, f.neighbours, model, f.surfaceValue);
-        f.poisson.assemble(p, f.neighbours, {model.kernel, model.mass, model.eta2()}, f.source,
+            schemes.freeSurfacePressure->compute(p, f.support, model, f.surfaceValue);
+        f.poisson.assemble(p, f.support, {model.kernel, model.mass, model.eta2()}, f.source,
                            schemes.freeSurfacePressure ? &f.surfaceValue : nullptr);
     }
     report.unknowns = f.poisson.unknowns();
@@ -188,7 +192,7 @@ void solvePressure(SolverFields& f, const SphModel& model, const SphSchemes& sch
     {
         ScopedTimer timer(f.times.sweeps);
         f.poisson.distribute(p);
-        schemes.wallPressure->apply(p, f.neighbours, model, f.wallPressure);
+        schemes.wallPressure->apply(p, f.support, model, f.wallPressure);
     }
     f.positionCorrection.clear();
     if (report.solve.converged && schemes.densityCorrection)
@@ -200,8 +204,8 @@ void correct(SolverFields& f, const SphModel& model, const SphSchemes& schemes, 
 {
     ScopedTimer timer(f.times.sweeps);
     ParticleSet& p = f.particles;
-    computePressureGradient(p, f.neighbours, model, f.acceleration);
-    schemes.surfacePressureGradient->apply(p, f.neighbours, model, f.acceleration);
+    computePressureGradient(p, f.support, model, f.acceleration);
+    schemes.surfacePressureGradient->apply(p, f.support, model, f.acceleration);
     const std::size_t n = p.size();
     const bool correctPositions = f.positionCorrection.size() == n;
     MomentumTerms* terms = f.momentumTerms.get();

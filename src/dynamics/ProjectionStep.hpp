@@ -8,6 +8,12 @@
 //   correct:       u = u* - grad(P)/rho* dt,   r = r_old + (u_old + u) dt / 2,
 //                  then schemes.wallCollision and schemes.shifting
 //
+// Pairs: the lists are built at r_t with a skin (updateNeighbours) and walked
+// by the sweeps at r_t (viscous, turbulence) and at the corrected r
+// (collision, shifting); the sweeps at r*, from the density summation to the
+// pressure gradient, walk the list's pairs inside the support at r*
+// (SolverFields::support), the same sums in the same order.
+//
 // Each piece is a short function over the solver's fields; none touches a file.
 #include "dynamics/MomentumTerms.hpp"
 #include "dynamics/SphModel.hpp"
@@ -48,7 +54,11 @@ struct SolverFields
     std::vector<scalar> savedPressure;      // the velocity projection's, during the correction
     std::vector<scalar> surfaceValue;       // Dirichlet values (freeSurfacePressure)
     std::vector<scalar> nut;                // eddy viscosity (a turbulence model on)
-    NeighbourList neighbours;
+    NeighbourList neighbours;               // with a skin: valid at r_t, r* and the corrected r
+    // The pairs of `neighbours` inside the kernel's support at r*, for the
+    // sweeps from the density summation to the pressure gradient, which all
+    // run at r* (solvePressure builds it).
+    NeighbourList support;
     WallPressure wallPressure;
     PressurePoissonEquation poisson;
     scalar neighbourSkin = 0;

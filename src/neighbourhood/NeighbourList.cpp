@@ -124,6 +124,44 @@ void NeighbourList::build(ParticleSet& particles, scalar radius, bool dummyRows)
     }
 }
 
+void NeighbourList::keepWithin(const NeighbourList& from, const std::vector<Vector>& position,
+                               scalar radius)
+{
+    radius_ = radius;
+    const scalar r2max = radius * radius;
+    const std::size_t n = from.size();
+    offsets_.assign(n + 1, 0);
+    // Counted and written without a branch on the distance (the index is
+    // written at every pair and kept by advancing over it): the same
+    // unpredictable test this list is there to take out of the sweeps.
+#pragma omp parallel for schedule(dynamic, 256)
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        std::size_t k = 0;
+        const Vector ri = position[i];
+        for (const std::int32_t* it = from.begin(i); it != from.end(i); ++it)
+            k += (ri - position[static_cast<std::size_t>(*it)]).squaredNorm() < r2max ? 1 : 0;
+        offsets_[i + 1] = k;
+    }
+    for (std::size_t i = 0; i < n; ++i)
+        offsets_[i + 1] += offsets_[i];
+    neighbours_.resize(offsets_[n]);
+    // Each index is written, then kept by advancing past it; the row stops
+    // when it is full, so no write reaches the next row (another thread's).
+#pragma omp parallel for schedule(dynamic, 256)
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        std::int32_t* out = neighbours_.data() + offsets_[i];
+        std::int32_t* const rowEnd = neighbours_.data() + offsets_[i + 1];
+        const Vector ri = position[i];
+        for (const std::int32_t* it = from.begin(i); it != from.end(i) && out != rowEnd; ++it)
+        {
+            *out = *it;
+            out += (ri - position[static_cast<std::size_t>(*it)]).squaredNorm() < r2max ? 1 : 0;
+        }
+    }
+}
+
 std::size_t NeighbourList::bytes() const
 {
     return order_.capacity() * sizeof(std::size_t) + cellStart_.capacity() * sizeof(std::size_t) +

@@ -25,6 +25,15 @@ public:
     // no fluid particle reaches is dry whatever it sums.
     void build(ParticleSet& particles, scalar radius, bool dummyRows = false);
 
+    // This list as the pairs of `from` closer than `radius` at `position`
+    // (squared distance below radius^2), in the same rows and the same
+    // order; no grid of its own (applyLastOrder is not for it).  The sweeps
+    // of a step that all run at one set of positions walk it instead of the
+    // list with its skin: their test "inside the support?" is then always
+    // true, where on the skinned list it failed for a random 30 % of the
+    // pairs and the branch was mispredicted (ProjectionStep.cpp).
+    void keepWithin(const NeighbourList& from, const std::vector<Vector>& position, scalar radius);
+
     std::size_t size() const { return offsets_.empty() ? 0 : offsets_.size() - 1; }
     scalar radius() const { return radius_; }
 

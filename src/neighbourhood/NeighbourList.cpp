@@ -59,7 +59,12 @@ void NeighbourList::build(ParticleSet& particles, scalar radius, bool dummyRows)
     std::array<long, dim> nextRow{};
     nextRow[1] = 1;
     const auto nx = static_cast<long>(grid_.linearIndex(nextRow) - grid_.linearIndex({}));
-    auto visit = [&](std::size_t i, auto&& onNeighbour)
+    // Every candidate of the adjacent cells is handed on with keep = 1 if it
+    // is a neighbour, 0 if not: about two in three candidates are not, at
+    // random in a flowing cloud, and a branch on it was mispredicted about
+    // once a neighbour (commit d5d4da8's profile; the build took twice as
+    // long at t = 0.32 s of the dam break as on the start lattice).
+    auto visit = [&](std::size_t i, auto&& onCandidate)
     {
         const Vector ri = pos[i];
         forEachAdjacentRow(grid_, cellStart_, grid_.cellCoordinates(ri), nx,
@@ -67,8 +72,11 @@ void NeighbourList::build(ParticleSet& particles, scalar radius, bool dummyRows)
                            {
                                for (std::size_t j = first; j < last; ++j)
                                {
-                                   if (j != i && (ri - pos[j]).squaredNorm() < r2max)
-                                       onNeighbour(j);
+                                   const std::size_t keep =
+                                       static_cast<std::size_t>(j != i) &
+                                       static_cast<std::size_t>((ri - pos[j]).squaredNorm() <
+                                                                r2max);
+                                   onCandidate(j, keep);
                                }
                            });
     };
@@ -106,7 +114,7 @@ void NeighbourList::build(ParticleSet& particles, scalar radius, bool dummyRows)
             continue;
         rowKept_[i] = 1;
         std::size_t k = 0;
-        visit(i, [&](std::size_t) { ++k; });
+        visit(i, [&](std::size_t, std::size_t keep) { k += keep; });
         offsets_[i + 1] = k;
     }
     for (std::size_t i = 0; i < n; ++i)
@@ -119,8 +127,18 @@ void NeighbourList::build(ParticleSet& particles, scalar radius, bool dummyRows)
     {
         if (!rowKept_[i])
             continue;
+        // Each candidate is written to the next free slot, which only a
+        // neighbour then claims; the row's last slot is followed by the next
+        // row's, another thread's, so nothing is written once the row is full.
         std::size_t k = offsets_[i];
-        visit(i, [&](std::size_t j) { neighbours_[k++] = static_cast<std::int32_t>(j); });
+        const std::size_t end = offsets_[i + 1];
+        visit(i,
+              [&](std::size_t j, std::size_t keep)
+              {
+                  if (k < end)
+                      neighbours_[k] = static_cast<std::int32_t>(j);
+                  k += keep;
+              });
     }
 }
 

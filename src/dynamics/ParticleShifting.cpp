@@ -38,12 +38,14 @@ scalar shiftParticles(ParticleSet& p, const NeighbourList& nl, const SphModel& m
             const auto b = static_cast<std::size_t>(*it);
             const Vector rab = p.position[a] - p.position[b];
             const scalar r2 = rab.squaredNorm();
-            if (r2 >= r2max || r2 == 0)
-                continue; // the square root only inside the support (the list holds a skin)
+            if (r2 == 0)
+                continue;
+            // No branch on 'inside the support?' (the list holds a skin, a
+            // random 30 % of its pairs outside): those pairs add the kernel's
+            // exact zero, and only a pair inside marks a surface neighbour.
             const scalar r = std::sqrt(r2);
             gradC += (volume[b] * model.kernel.gradientFactor(r)) * rab;
-            if (isFluid(p.type[b]) && p.freeSurface[b])
-                nearSurface = true;
+            nearSurface |= (r2 < r2max) & isFluid(p.type[b]) & (p.freeSurface[b] != 0);
         }
         Vector dr = -D * gradC;
         if (nearSurface)

@@ -72,7 +72,6 @@ void addViscousAcceleration(const ParticleSet& p, const NeighbourList& nl, const
                             std::vector<Vector>* wallPart)
 {
     const std::size_t n = p.size();
-    const scalar r2max = model.kernel.radius() * model.kernel.radius();
     const scalar eta2 = model.eta2();
     // mu_a + mu_b = nu (rho_a + rho_b): the factor reduces to 4 m nu / (rho_a + rho_b).
     const scalar c = 4 * model.mass * nu;
@@ -90,10 +89,11 @@ void addViscousAcceleration(const ParticleSet& p, const NeighbourList& nl, const
             const bool wall = !isFluid(p.type[b]);
             if (!noSlip && wall)
                 continue;
+            // No test 'inside the support?': the list's skin pairs (a random
+            // 30 %, a mispredicted branch) get dW/dr = 0 from the kernel and
+            // add a zero term, so the sum is the same to the last bit.
             const Vector rab = p.position[a] - p.position[b];
             const scalar r2 = rab.squaredNorm();
-            if (r2 >= r2max)
-                continue;
             const scalar r = std::sqrt(r2);
             const scalar rDotGradW = model.kernel.dWdr(r) * r;
             const Vector ub = wall ? Vector::Zero() : p.velocity[b];

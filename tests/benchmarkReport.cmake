@@ -13,6 +13,8 @@ foreach(expected
     "## Side by side: this tree against baseline"
     "| impactFlow | 800 |"
     "| impactPressure | 2 016 |"
+    "## Side by side in a developed flow"
+    "| impactPressure | 2 000 | 2 |"
     "## The tutorial's pressure solver: PCG auto"
     "## The preconditioner blockMIC0 alone"
     "## The preconditioner AMG alone"

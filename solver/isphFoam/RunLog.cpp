@@ -105,7 +105,8 @@ void RunLog::finish(const PhaseTimes& t, label steps, std::size_t particles)
     const double perStep = t.total() / n;
     out_ << "Steps = " << steps << ", time per step " << 1e3 * perStep << " ms (neighbours "
          << 1e3 * t.neighbours / n << ", sweeps " << 1e3 * t.sweeps / n << ", assembly "
-         << 1e3 * t.assembly / n << ", solve " << 1e3 * t.solve / n << "), "
+         << 1e3 * t.assembly / n << ", solve " << 1e3 * t.solve / n << " of which setup "
+         << 1e3 * t.solveSetup / n << "), "
          << (perStep > 0 ? static_cast<double>(particles) / perStep : 0) << " particle-steps/s\n"
          << "Max pressure iterations = " << maxIterations_
          << ", particles removed = " << escapedTotal_ << "\n"

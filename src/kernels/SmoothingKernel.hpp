@@ -2,43 +2,14 @@
 // SPH smoothing kernels with support radius 2h.  One small value class with
 // the kernel chosen at run time: a switch per evaluation costs less than a
 // virtual call in the pair loops and keeps every sweep kernel-agnostic.
+#include "core/BranchFree.hpp"
 #include "core/Types.hpp"
 
 #include <cmath>
 #include <string>
-#if defined(__SSE2__)
-#include <emmintrin.h>
-#endif
 
 namespace isph
 {
-
-namespace kernelDetail
-{
-// max(x, floor) and (q < 1 ? a : b) without a branch.  GCC turns neither
-// std::max nor a ternary on doubles into a branch-free instruction here
-// (it compares and jumps), so on x86-64 they are spelled with SSE2's maxsd
-// and a compare mask; elsewhere the plain forms stand in.
-inline scalar atLeast(scalar x, scalar floor)
-{
-#if defined(__SSE2__)
-    return _mm_cvtsd_f64(_mm_max_sd(_mm_set_sd(x), _mm_set_sd(floor)));
-#else
-    return x > floor ? x : floor;
-#endif
-}
-
-inline scalar belowOne(scalar q, scalar a, scalar b)
-{
-#if defined(__SSE2__)
-    const __m128d mask = _mm_cmplt_sd(_mm_set_sd(q), _mm_set_sd(1.0));
-    return _mm_cvtsd_f64(
-        _mm_or_pd(_mm_and_pd(mask, _mm_set_sd(a)), _mm_andnot_pd(mask, _mm_set_sd(b))));
-#else
-    return q < 1 ? a : b;
-#endif
-}
-} // namespace kernelDetail
 
 class SmoothingKernel
 {
@@ -72,12 +43,12 @@ public:
         const scalar q = r * invH_;
         if (type_ == Type::cubicSpline)
         {
-            const scalar s = kernelDetail::atLeast(2 - q, 0);
+            const scalar s = branchFree::atLeast(2 - q, 0);
             const scalar inner = sigma_ * (1 - 1.5 * q * q + 0.75 * q * q * q);
             const scalar outer = sigma_ * 0.25 * s * s * s;
-            return kernelDetail::belowOne(q, inner, outer);
+            return branchFree::selectBelow(q, 1, inner, outer);
         }
-        const scalar s = kernelDetail::atLeast(1 - 0.5 * q, 0);
+        const scalar s = branchFree::atLeast(1 - 0.5 * q, 0);
         return sigma_ * s * s * s * s * (2 * q + 1);
     }
 
@@ -86,12 +57,12 @@ public:
         const scalar q = r * invH_;
         if (type_ == Type::cubicSpline)
         {
-            const scalar s = kernelDetail::atLeast(2 - q, 0);
+            const scalar s = branchFree::atLeast(2 - q, 0);
             const scalar inner = sigma_ * invH_ * (-3 * q + 2.25 * q * q);
             const scalar outer = -sigma_ * invH_ * 0.75 * s * s;
-            return kernelDetail::belowOne(q, inner, outer);
+            return branchFree::selectBelow(q, 1, inner, outer);
         }
-        const scalar s = kernelDetail::atLeast(1 - 0.5 * q, 0);
+        const scalar s = branchFree::atLeast(1 - 0.5 * q, 0);
         return -sigma_ * invH_ * 5 * q * s * s * s;
     }
 
@@ -106,14 +77,14 @@ public:
         const scalar c = sigma_ * invH_ * invH_;
         if (type_ == Type::cubicSpline)
         {
-            const scalar s = kernelDetail::atLeast(2 - q, 0);
+            const scalar s = branchFree::atLeast(2 - q, 0);
             const scalar inner = c * (-3 + 2.25 * q);
             // q < 1 selects the inner piece: the outer one divides by
             // max(q, 1) so that it is finite at q = 0 too.
-            const scalar outer = -c * 0.75 * s * s / kernelDetail::atLeast(q, 1);
-            return kernelDetail::belowOne(q, inner, outer);
+            const scalar outer = -c * 0.75 * s * s / branchFree::atLeast(q, 1);
+            return branchFree::selectBelow(q, 1, inner, outer);
         }
-        const scalar s = kernelDetail::atLeast(1 - 0.5 * q, 0);
+        const scalar s = branchFree::atLeast(1 - 0.5 * q, 0);
         return -c * 5 * s * s * s;
     }
 

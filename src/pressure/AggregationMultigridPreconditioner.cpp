@@ -1,5 +1,6 @@
 #include "pressure/AggregationMultigridPreconditioner.hpp"
 
+#include "core/BranchFree.hpp"
 #include "core/TeamBarrier.hpp"
 
 #include <omp.h>
@@ -71,25 +72,27 @@ std::size_t pairwise(std::size_t n, const int* outer, const int* inner, const sc
         {
             if (map[static_cast<std::size_t>(i)] >= 0)
                 continue;
+            // Without branches on the couplings (which neighbour is free
+            // and strongest is random: a branch on it was mispredicted); the
+            // same partner as the plain loop, the first of equal strength.
             scalar strongest = 0;
             for (int e = outer[i]; e < outer[i + 1]; ++e)
-            {
-                if (inner[e] != i)
-                    strongest = std::max(strongest, -value[e]);
-            }
+                strongest =
+                    branchFree::atLeast(branchFree::select(inner[e] != i, -value[e], 0), strongest);
+            const scalar threshold = strongCoupling * strongest;
             int partner = -1;
             scalar best = 0;
             for (int e = outer[i]; e < outer[i + 1]; ++e)
             {
                 const int j = inner[e];
-                if (j == i || j < lo || j >= hi || map[static_cast<std::size_t>(j)] >= 0)
-                    continue;
+                // map[] of another block is another thread's: read only
+                // this block's (row i's own entry, unpaired, otherwise).
+                const bool inBlock = (j >= lo) & (j < hi) & (j != i);
+                const bool free = map[static_cast<std::size_t>(inBlock ? j : i)] < 0;
                 const scalar c = -value[e];
-                if (c > best && c >= strongCoupling * strongest)
-                {
-                    best = c;
-                    partner = j;
-                }
+                const bool take = inBlock & free & (c > best) & (c >= threshold);
+                best = branchFree::select(take, c, best);
+                partner = take ? j : partner;
             }
             map[static_cast<std::size_t>(i)] = groups;
             if (partner >= 0)
@@ -142,15 +145,13 @@ void galerkin(std::size_t n, const int* outer, const int* inner, const scalar* v
             for (int k = start[I]; k < start[I + 1]; ++k)
             {
                 const auto i = static_cast<std::size_t>(members[static_cast<std::size_t>(k)]);
+                // Branch-free (whether a column is new to the row is random).
                 for (int e = outer[i]; e < outer[i + 1]; ++e)
                 {
                     const auto J =
                         static_cast<std::size_t>(map[static_cast<std::size_t>(inner[e])]);
-                    if (slot[J] != static_cast<int>(I))
-                    {
-                        slot[J] = static_cast<int>(I);
-                        ++count;
-                    }
+                    count += slot[J] != static_cast<int>(I);
+                    slot[J] = static_cast<int>(I);
                 }
             }
             out.outer[I + 1] = count;
@@ -171,21 +172,20 @@ void galerkin(std::size_t n, const int* outer, const int* inner, const scalar* v
             for (int k = start[I]; k < start[I + 1]; ++k)
             {
                 const auto i = static_cast<std::size_t>(members[static_cast<std::size_t>(k)]);
+                // A column seen before in this row adds to its entry, a new
+                // one starts the next: chosen without a branch (random).
                 for (int e = outer[i]; e < outer[i + 1]; ++e)
                 {
                     const auto J =
                         static_cast<std::size_t>(map[static_cast<std::size_t>(inner[e])]);
-                    if (slot[J] >= rowStart)
-                    {
-                        out.value[static_cast<std::size_t>(slot[J])] += value[e];
-                    }
-                    else
-                    {
-                        slot[J] = next;
-                        out.inner[static_cast<std::size_t>(next)] = static_cast<int>(J);
-                        out.value[static_cast<std::size_t>(next)] = value[e];
-                        ++next;
-                    }
+                    const bool isNew = slot[J] < rowStart;
+                    const int at = isNew ? next : slot[J];
+                    const auto atIndex = static_cast<std::size_t>(at);
+                    out.inner[atIndex] = static_cast<int>(J);
+                    out.value[atIndex] =
+                        branchFree::select(isNew, 0, out.value[atIndex]) + value[e];
+                    slot[J] = at;
+                    next += isNew;
                 }
             }
         }

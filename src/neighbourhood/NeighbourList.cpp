@@ -38,6 +38,25 @@ void forEachAdjacentRow(const CellGrid& grid, const std::vector<std::size_t>& ce
         f(cellStart[cell], cellStart[cell + static_cast<std::size_t>(x1 - x0) + 1]);
     }
 }
+
+// Rows written in place in two parallel passes, without per-thread buffers:
+// count(i) gives row i's length, the lengths are summed into `offsets`, then
+// fill(i, first, last) writes row i into [first, last).
+template <class Count, class Fill>
+void buildRows(std::size_t n, std::vector<std::size_t>& offsets,
+               std::vector<std::int32_t>& neighbours, Count&& count, Fill&& fill)
+{
+    offsets.assign(n + 1, 0);
+#pragma omp parallel for schedule(dynamic, 256)
+    for (std::size_t i = 0; i < n; ++i)
+        offsets[i + 1] = count(i);
+    for (std::size_t i = 0; i < n; ++i)
+        offsets[i + 1] += offsets[i];
+    neighbours.resize(offsets[n]);
+#pragma omp parallel for schedule(dynamic, 256)
+    for (std::size_t i = 0; i < n; ++i)
+        fill(i, neighbours.data() + offsets[i], neighbours.data() + offsets[i + 1]);
+}
 } // namespace
 
 void NeighbourList::build(ParticleSet& particles, scalar radius, bool dummyRows)
@@ -53,8 +72,6 @@ void NeighbourList::build(ParticleSet& particles, scalar radius, bool dummyRows)
     const auto& type = particles.type;
     const auto dummy = static_cast<std::uint8_t>(ParticleType::dummy);
 
-    // Two passes (count, then fill) so the rows are written in place, in
-    // parallel, without per-thread buffers.
     // Cells along x: the step in linear index from one row of cells to the next.
     std::array<long, dim> nextRow{};
     nextRow[1] = 1;
@@ -105,41 +122,34 @@ void NeighbourList::build(ParticleSet& particles, scalar radius, bool dummyRows)
         return wet;
     };
 
-    offsets_.assign(n + 1, 0);
     rowKept_.assign(n, 0);
-#pragma omp parallel for schedule(dynamic, 256)
-    for (std::size_t i = 0; i < n; ++i)
-    {
-        if (!needsRow(i))
-            continue;
-        rowKept_[i] = 1;
-        std::size_t k = 0;
-        visit(i, [&](std::size_t, std::size_t keep) { k += keep; });
-        offsets_[i + 1] = k;
-    }
-    for (std::size_t i = 0; i < n; ++i)
-    {
-        offsets_[i + 1] += offsets_[i];
-    }
-    neighbours_.resize(offsets_[n]);
-#pragma omp parallel for schedule(dynamic, 256)
-    for (std::size_t i = 0; i < n; ++i)
-    {
-        if (!rowKept_[i])
-            continue;
-        // Each candidate is written to the next free slot, which only a
-        // neighbour then claims; the row's last slot is followed by the next
-        // row's, another thread's, so nothing is written once the row is full.
-        std::size_t k = offsets_[i];
-        const std::size_t end = offsets_[i + 1];
-        visit(i,
-              [&](std::size_t j, std::size_t keep)
-              {
-                  if (k < end)
-                      neighbours_[k] = static_cast<std::int32_t>(j);
-                  k += keep;
-              });
-    }
+    buildRows(
+        n, offsets_, neighbours_,
+        [&](std::size_t i)
+        {
+            if (!needsRow(i))
+                return std::size_t(0);
+            rowKept_[i] = 1;
+            std::size_t k = 0;
+            visit(i, [&](std::size_t, std::size_t keep) { k += keep; });
+            return k;
+        },
+        [&](std::size_t i, std::int32_t* out, std::int32_t* const rowEnd)
+        {
+            if (!rowKept_[i])
+                return;
+            // Each candidate is written to the next free slot, which only a
+            // neighbour then claims; the row's last slot is followed by the
+            // next row's, another thread's, so nothing is written once the
+            // row is full.
+            visit(i,
+                  [&](std::size_t j, std::size_t keep)
+                  {
+                      if (out != rowEnd)
+                          *out = static_cast<std::int32_t>(j);
+                      out += keep;
+                  });
+        });
 }
 
 void NeighbourList::keepWithin(const NeighbourList& from, const std::vector<Vector>& position,
@@ -147,37 +157,32 @@ void NeighbourList::keepWithin(const NeighbourList& from, const std::vector<Vect
 {
     radius_ = radius;
     const scalar r2max = radius * radius;
-    const std::size_t n = from.size();
-    offsets_.assign(n + 1, 0);
     // Counted and written without a branch on the distance (the index is
     // written at every pair and kept by advancing over it): the same
     // unpredictable test this list is there to take out of the sweeps.
-#pragma omp parallel for schedule(dynamic, 256)
-    for (std::size_t i = 0; i < n; ++i)
+    const auto inside = [&](std::size_t i, std::int32_t j)
     {
-        std::size_t k = 0;
-        const Vector ri = position[i];
-        for (const std::int32_t* it = from.begin(i); it != from.end(i); ++it)
-            k += (ri - position[static_cast<std::size_t>(*it)]).squaredNorm() < r2max ? 1 : 0;
-        offsets_[i + 1] = k;
-    }
-    for (std::size_t i = 0; i < n; ++i)
-        offsets_[i + 1] += offsets_[i];
-    neighbours_.resize(offsets_[n]);
-    // Each index is written, then kept by advancing past it; the row stops
-    // when it is full, so no write reaches the next row (another thread's).
-#pragma omp parallel for schedule(dynamic, 256)
-    for (std::size_t i = 0; i < n; ++i)
-    {
-        std::int32_t* out = neighbours_.data() + offsets_[i];
-        std::int32_t* const rowEnd = neighbours_.data() + offsets_[i + 1];
-        const Vector ri = position[i];
-        for (const std::int32_t* it = from.begin(i); it != from.end(i) && out != rowEnd; ++it)
+        return static_cast<std::size_t>(
+            (position[i] - position[static_cast<std::size_t>(j)]).squaredNorm() < r2max);
+    };
+    buildRows(
+        from.size(), offsets_, neighbours_,
+        [&](std::size_t i)
         {
-            *out = *it;
-            out += (ri - position[static_cast<std::size_t>(*it)]).squaredNorm() < r2max ? 1 : 0;
-        }
-    }
+            std::size_t k = 0;
+            for (const std::int32_t* it = from.begin(i); it != from.end(i); ++it)
+                k += inside(i, *it);
+            return k;
+        },
+        [&](std::size_t i, std::int32_t* out, std::int32_t* const rowEnd)
+        {
+            // The row stops when it is full: no write reaches the next row.
+            for (const std::int32_t* it = from.begin(i); it != from.end(i) && out != rowEnd; ++it)
+            {
+                *out = *it;
+                out += inside(i, *it);
+            }
+        });
 }
 
 std::size_t NeighbourList::bytes() const

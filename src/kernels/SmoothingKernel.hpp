@@ -34,9 +34,9 @@ public:
     // each piece is evaluated and one is selected, and beyond the support
     // the outer piece's factor max(0, .) makes the value exactly zero.  In
     // a flowing particle cloud which piece a pair falls in is random, and a
-    // branch on it was mispredicted about every third pair (the dam break's
-    // density sweep ran three times slower at t = 0.32 s than on the start
-    // lattice with the same instructions).  Inside the support the values
+    // branch on it is mispredicted (the dam break's density sweep ran three
+    // times slower at t = 0.32 s than on the start lattice with the same
+    // instructions).  Inside the support the values
     // are those of the piecewise formulas to the last bit.
     scalar W(scalar r) const
     {

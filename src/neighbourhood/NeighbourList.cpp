@@ -78,9 +78,9 @@ void NeighbourList::build(ParticleSet& particles, scalar radius, bool dummyRows)
     const auto nx = static_cast<long>(grid_.linearIndex(nextRow) - grid_.linearIndex({}));
     // Every candidate of the adjacent cells is handed on with keep = 1 if it
     // is a neighbour, 0 if not: about two in three candidates are not, at
-    // random in a flowing cloud, and a branch on it was mispredicted about
-    // once a neighbour (commit d5d4da8's profile; the build took twice as
-    // long at t = 0.32 s of the dam break as on the start lattice).
+    // random in a flowing cloud, where a branch on it is mispredicted (the
+    // build took twice as long at t = 0.32 s of the dam break as on the
+    // start lattice, with the same instructions).
     auto visit = [&](std::size_t i, auto&& onCandidate)
     {
         const Vector ri = pos[i];

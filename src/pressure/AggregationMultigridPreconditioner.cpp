@@ -23,7 +23,12 @@ constexpr std::size_t maxLevels = 25;
 constexpr std::size_t maxDenseSize = 400;
 constexpr int coarsestSweeps = 20;
 // Levels with at least this many unknowns are smoothed by the whole team.
-constexpr std::size_t parallelLevelSize = 2000;
+// At 5 000 fluid particles the level below the finest has about 1 300
+// unknowns, which one thread smoothed while the other waited when this was 2 000
+// (tutorials/damBreak restarted at t = 0.313 s for 25 steps, two threads,
+// alternately, medians of 5: the step 7.45 -> 6.98 ms, the same 14.8
+// iterations a step; 500 and 250 measured as 1 000).
+constexpr std::size_t parallelLevelSize = 1000;
 // Levels with at least this many unknowns are built by the whole team, the
 // smaller ones by the calling thread alone: the same hierarchy (a level's
 // aggregation blocks are kept), without waking the team for each of a small
@@ -31,8 +36,11 @@ constexpr std::size_t parallelLevelSize = 2000;
 // every level (isphBenchmark, tutorials/damBreak, two threads, medians of 7
 // rounds): the setup 1.54 -> 1.10 ms and the step 6.97 -> 6.31 ms at 5 000
 // fluid particles; the step -8.5 % at 20 000, -4.9 % at 80 000; no change on
-// one thread.  (10 000 instead of 2 000 measured the same.)
-constexpr std::size_t parallelSetupSize = 2000;
+// one thread.  (10 000 instead of 2 000 measured the same.)  With the
+// team smoothing levels from 1 000 unknowns, building them from 1 000 too
+// (the developed flow above, medians of 5): setup 1.46 -> 1.31 ms, the step
+// 6.97 -> 6.69 ms; 500: 6.78 ms.
+constexpr std::size_t parallelSetupSize = 1000;
 // The coarse-grid correction is scaled up: a piecewise-constant prolongation
 // sees only part of the smooth error's energy, and over-correcting makes up
 // for it.  Below 2, the cycle stays a symmetric positive definite operator.

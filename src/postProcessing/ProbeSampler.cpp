@@ -17,6 +17,14 @@ ProbeSampler::ProbeSampler(std::vector<Vector> points, const SmoothingKernel& ke
         return;
     grid_.fit(points_, kernel_.radius());
     grid_.sortByCell(points_, order_, cellStart_);
+    reachMin_ = reachMax_ = points_.front();
+    for (const Vector& x : points_)
+    {
+        reachMin_ = reachMin_.cwiseMin(x);
+        reachMax_ = reachMax_.cwiseMax(x);
+    }
+    reachMin_.array() -= kernel_.radius();
+    reachMax_.array() += kernel_.radius();
 }
 
 ProbeValues ProbeSampler::sample(const ParticleSet& p, scalar mass) const
@@ -41,7 +49,8 @@ ProbeValues ProbeSampler::sample(const ParticleSet& p, scalar mass) const
 #pragma omp for schedule(static)
         for (std::size_t b = 0; b < n; ++b)
         {
-            if (!isFluid(p.type[b]))
+            if (!isFluid(p.type[b]) || (p.position[b].array() < reachMin_.array()).any() ||
+                (p.position[b].array() > reachMax_.array()).any())
                 continue;
             const std::array<long, dim> c = grid_.cellCoordinates(p.position[b]);
             grid_.forEachCellAround(c, cellStart_,

@@ -2,9 +2,12 @@
 
 #include "neighbourhood/NeighbourList.hpp"
 #include "particles/ParticleSet.hpp"
+#include "pressure/Preconditioner.hpp"
 
 #include <algorithm>
 #include <cmath>
+
+#include <omp.h>
 
 namespace isph
 {
@@ -126,31 +129,99 @@ void PressurePoissonEquation::assemble(const ParticleSet& p, const NeighbourList
 
 void PressurePoissonEquation::pinFloatingGroups(const std::vector<std::uint8_t>& touchesSurface)
 {
-    // Breadth-first search from every row that touches the free surface; the
-    // rows it does not reach form groups without a Dirichlet condition.
+    // The rows connected to a row that touches the free surface; the rest
+    // form groups without a Dirichlet condition.  The search runs on the
+    // team: each thread walks the rows of its own block (a breadth-first
+    // search that stays inside it), then the rows with a column in another
+    // block pick up what the other blocks reached, and the blocks search
+    // again from them, until nothing changes.  The set reached is the same
+    // as one search's over the whole matrix (the rows connected to a seed),
+    // without a serial pass over every coupling each step (0.86 ms of the
+    // 3.3 ms assembly at 20 000 fluid particles on two threads).
     const auto m = static_cast<std::size_t>(A_.rows());
-    std::vector<std::uint8_t> reached(touchesSurface);
-    std::vector<std::int32_t> queue;
-    queue.reserve(m);
-    for (std::size_t k = 0; k < m; ++k)
-        if (reached[k])
-            queue.push_back(static_cast<std::int32_t>(k));
     const int* outer = A_.outerIndexPtr();
     const int* inner = A_.innerIndexPtr();
-    for (std::size_t head = 0; head < queue.size(); ++head)
+    std::vector<std::uint8_t>& reached = reached_;
+    reached = touchesSurface;
+    std::size_t reachedCount = 0;
+    bool changed = true;
+#pragma omp parallel reduction(+ : reachedCount)
     {
-        const auto k = static_cast<std::size_t>(queue[head]);
-        for (int e = outer[k]; e < outer[k + 1]; ++e)
+        const int team = omp_get_num_threads();
+        const auto block = rowRange(m, omp_get_thread_num(), team);
+        const int lo = static_cast<int>(block.first), hi = static_cast<int>(block.second);
+        std::vector<std::int32_t> queue;
+        std::vector<std::int32_t> seeds; // rows of this block newly reached from another
+        for (std::size_t k = block.first; k < block.second; ++k)
+            if (reached[k])
+                queue.push_back(static_cast<std::int32_t>(k));
+        // A row of the block with a column outside it: its first or its
+        // last column (the columns are sorted) lies outside.
+        std::vector<std::int32_t> boundary;
+        for (int k = lo; k < hi; ++k)
+            if (outer[k + 1] > outer[k] && (inner[outer[k]] < lo || inner[outer[k + 1] - 1] >= hi))
+                boundary.push_back(k);
+        while (true)
         {
-            const auto j = static_cast<std::size_t>(inner[e]);
-            if (!reached[j])
+            // Search within the block from the queue (this thread's rows only).
+            for (std::size_t head = 0; head < queue.size(); ++head)
             {
-                reached[j] = 1;
-                queue.push_back(static_cast<std::int32_t>(j));
+                const auto k = static_cast<std::size_t>(queue[head]);
+                for (int e = outer[k]; e < outer[k + 1]; ++e)
+                {
+                    const int j = inner[e];
+                    if (j >= lo && j < hi && !reached[static_cast<std::size_t>(j)])
+                    {
+                        reached[static_cast<std::size_t>(j)] = 1;
+                        queue.push_back(j);
+                    }
+                }
             }
+            queue.clear();
+#pragma omp barrier
+#pragma omp single
+            changed = false;
+            // (implicit barrier) Each unreached boundary row that couples to
+            // a reached row of another block is reached; it is marked after
+            // the barrier, so that no thread reads a flag another writes.
+            seeds.clear();
+            for (const std::int32_t k : boundary)
+            {
+                if (reached[static_cast<std::size_t>(k)])
+                    continue;
+                for (int e = outer[k]; e < outer[k + 1]; ++e)
+                {
+                    const int j = inner[e];
+                    if ((j < lo || j >= hi) && reached[static_cast<std::size_t>(j)])
+                    {
+                        seeds.push_back(k);
+                        break;
+                    }
+                }
+            }
+#pragma omp barrier
+            for (const std::int32_t k : seeds)
+            {
+                reached[static_cast<std::size_t>(k)] = 1;
+                queue.push_back(k);
+            }
+            if (!seeds.empty())
+            {
+#pragma omp atomic write
+                changed = true;
+            }
+#pragma omp barrier
+            bool again;
+#pragma omp atomic read
+            again = changed;
+            if (!again)
+                break;
+#pragma omp barrier
         }
+        for (std::size_t k = block.first; k < block.second; ++k)
+            reachedCount += reached[k];
     }
-    pinned_ = m - queue.size();
+    pinned_ = m - reachedCount;
     isPinned_.assign(m, 0);
     if (pinned_ == 0)
         return;

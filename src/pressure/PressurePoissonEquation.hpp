@@ -73,6 +73,7 @@ private:
 
     std::size_t pinned_ = 0;
     std::vector<std::uint8_t> isPinned_;
+    std::vector<std::uint8_t> reached_;   // the search's flags (kept: no allocation a step)
     std::vector<std::uint8_t> isolated_;  // rows of particles coupled to nothing
     std::vector<scalar> surfaceValue_;    // Dirichlet values (empty: all 0)
     std::vector<std::int32_t> unknownOf_; // particle -> unknown, -1 if none

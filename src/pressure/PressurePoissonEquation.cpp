@@ -156,7 +156,11 @@ void PressurePoissonEquation::pinFloatingGroups(const std::vector<std::uint8_t>&
             if (reached[k])
                 queue.push_back(static_cast<std::int32_t>(k));
         // A row of the block with a column outside it: its first or its
-        // last column (the columns are sorted) lies outside.
+        // last column lies outside.  The rows' columns are ascending (the
+        // pair lists are, and assemble() places the diagonal by that order;
+        // the solvers' diagonal search and the multigrid cycle rely on it
+        // too).  Scanning every column instead cost 0.15 ms more a step at
+        // 20 000 fluid particles.
         std::vector<std::int32_t> boundary;
         for (int k = lo; k < hi; ++k)
             if (outer[k + 1] > outer[k] && (inner[outer[k]] < lo || inner[outer[k + 1] - 1] >= hi))

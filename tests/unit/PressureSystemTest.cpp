@@ -15,6 +15,8 @@
 
 #include <cmath>
 
+#include <omp.h>
+
 using namespace isph;
 
 namespace
@@ -64,6 +66,59 @@ TEST(PressurePoissonEquation, FloatingCompressedDropletIsPinnedToZero)
     {
         EXPECT_EQ(p.pressure[i], 0.0);
         EXPECT_EQ(p.freeSurface[i], 1);
+    }
+}
+
+// The search for floating groups runs one block of rows a thread: a water
+// block whose surface lies in one thread's rows must be reached through the
+// other threads' rows too, and only the droplet pinned, with any team.  The
+// water is a 14 x 14 lattice whose top row alone is the free surface (as
+// between two walls); the particles are sorted by rows of cells, so with
+// two threads and more the lower blocks of rows hold no surface row.
+TEST(PressurePoissonEquation, OnlyTheFloatingGroupIsPinnedWithAnyTeam)
+{
+    ISPH_TWO_DIMENSIONAL_SCENE("a plane lattice of particles");
+    const SphModel m = model();
+    for (const int team : {1, 2, 3, 5})
+    {
+        ParticleSet p;
+        p.spacing = m.spacing;
+        label id = 0;
+        for (int i = 0; i < 14; ++i)
+            for (int j = 0; j < 14; ++j)
+                p.add(at(1 + i * m.spacing, 1 + j * m.spacing), ParticleType::fluid, id++,
+                      Vector::Zero(), 0, m.rho0);
+        for (int i = 0; i < 4; ++i)
+            for (int j = 0; j < 4; ++j)
+                p.add(at(1 + 30 * m.spacing + 0.5 * i * m.spacing, 1 + 0.5 * j * m.spacing),
+                      ParticleType::fluid, id++, Vector::Zero(), 0, m.rho0);
+        NeighbourList nl;
+        nl.build(p, m.kernel.radius());
+        computeSummationDensity(p, nl, m);
+        DensityThresholdDetector(0.99, m.rho0).detect(p, nl);
+        for (std::size_t i = 0; i < p.size(); ++i)
+            if (p.id[i] < 14 * 14)
+                p.freeSurface[i] = p.id[i] % 14 == 13 ? 1 : 0;
+        const int before = omp_get_max_threads();
+        omp_set_num_threads(team);
+        PressurePoissonEquation ppe;
+        isph::test::assemblePaperEquation(ppe, p, nl, m, 1e-3);
+        omp_set_num_threads(before);
+        EXPECT_EQ(ppe.pinnedUnknowns(), 16u) << team << " threads";
+        ppe.solution().setConstant(123);
+        ppe.distribute(p);
+        // The droplet's particles are pinned (P = 0, on the surface from now
+        // on); the water's interior ones carry the solution.
+        std::size_t pinnedDroplet = 0, interiorWater = 0;
+        for (std::size_t i = 0; i < p.size(); ++i)
+        {
+            if (p.id[i] >= 14 * 14)
+                pinnedDroplet += p.pressure[i] == 0.0 && p.freeSurface[i] == 1;
+            else
+                interiorWater += p.pressure[i] == 123.0;
+        }
+        EXPECT_EQ(pinnedDroplet, 16u) << team << " threads";
+        EXPECT_EQ(interiorWater, 14u * 13u) << team << " threads";
     }
 }
 

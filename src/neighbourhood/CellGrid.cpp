@@ -38,6 +38,7 @@ void CellGrid::fit(const std::vector<Vector>& positions, scalar cellSize)
     for (int d = 0; d < dim; ++d)
     {
         n_[d] = static_cast<long>(std::floor((hi[d] - origin_[d]) * invCell_)) + 2;
+        end_[d] = origin_[d] + static_cast<scalar>(n_[d]) * cellSize;
         cellCount_ *= static_cast<std::size_t>(n_[d]);
     }
     if (cellCount_ > std::size_t(1) << 31)

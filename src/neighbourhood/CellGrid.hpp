@@ -22,6 +22,13 @@ public:
     std::array<long, dim> cellCoordinates(const Vector& r) const;
     std::size_t linearIndex(const std::array<long, dim>& c) const;
     bool inside(const std::array<long, dim>& c) const;
+    // Whether r lies in the grid's cells: the fitted box grown by one cell
+    // on every side, so a position outside is farther than a cell from
+    // every fitted one.
+    bool contains(const Vector& r) const
+    {
+        return (r.array() >= origin_.array()).all() && (r.array() < end_.array()).all();
+    }
 
     // Calls f(first, last) with the sorted index range [cellStart[cell],
     // cellStart[cell + 1]) of each of the 3^dim cells round `centre` that lie
@@ -58,6 +65,7 @@ public:
 
 private:
     Vector origin_ = Vector::Zero();
+    Vector end_ = Vector::Zero(); // origin_ + n_ cells
     scalar invCell_ = 1;
     std::array<long, dim> n_{};
     std::size_t cellCount_ = 0;

@@ -17,14 +17,6 @@ ProbeSampler::ProbeSampler(std::vector<Vector> points, const SmoothingKernel& ke
         return;
     grid_.fit(points_, kernel_.radius());
     grid_.sortByCell(points_, order_, cellStart_);
-    reachMin_ = reachMax_ = points_.front();
-    for (const Vector& x : points_)
-    {
-        reachMin_ = reachMin_.cwiseMin(x);
-        reachMax_ = reachMax_.cwiseMax(x);
-    }
-    reachMin_.array() -= kernel_.radius();
-    reachMax_.array() += kernel_.radius();
 }
 
 ProbeValues ProbeSampler::sample(const ParticleSet& p, scalar mass) const
@@ -49,8 +41,11 @@ ProbeValues ProbeSampler::sample(const ParticleSet& p, scalar mass) const
 #pragma omp for schedule(static)
         for (std::size_t b = 0; b < n; ++b)
         {
-            if (!isFluid(p.type[b]) || (p.position[b].array() < reachMin_.array()).any() ||
-                (p.position[b].array() > reachMax_.array()).any())
+            // A particle outside the grid (the points' box grown by a cell,
+            // the support) reaches no point and skips the lookup of the cells
+            // around it: a case's few probes sit in a corner of the water,
+            // most particles far from them.
+            if (!isFluid(p.type[b]) || !grid_.contains(p.position[b]))
                 continue;
             const std::array<long, dim> c = grid_.cellCoordinates(p.position[b]);
             grid_.forEachCellAround(c, cellStart_,

@@ -44,10 +44,6 @@ private:
     CellGrid grid_;
     std::vector<std::size_t> order_;     // points sorted by cell
     std::vector<std::size_t> cellStart_; // first sorted point of each cell
-    // The points' bounding box grown by the support: a particle outside it
-    // reaches no point and skips the cell lookup (a case's few probes sit
-    // in a corner of the water, and most particles are far from them).
-    Vector reachMin_ = Vector::Zero(), reachMax_ = Vector::Zero();
 };
 
 } // namespace isph

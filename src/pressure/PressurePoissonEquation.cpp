@@ -220,7 +220,8 @@ void PressurePoissonEquation::pinFloatingGroups(const std::vector<std::uint8_t>&
             again = changed;
             if (!again)
                 break;
-#pragma omp barrier
+            // (The barrier after the next search keeps single's reset of
+            // `changed` after every thread's read.)
         }
         for (std::size_t k = block.first; k < block.second; ++k)
             reachedCount += reached[k];

@@ -40,14 +40,34 @@ public:
                 const scalar r2 = rab.squaredNorm();
                 if (r2 >= r2max || r2 == 0)
                     continue;
-                inward += (model.mass / p.density[b]) * model.kernel.gradW(rab, std::sqrt(r2));
+                inward += model.kernel.gradW(rab, std::sqrt(r2));
             }
             const scalar norm = inward.norm();
             if (!(norm > 0))
                 continue;
             const Vector outward = -inward / norm;
-            value[a] =
-                model.rho0 * std::max<scalar>(0, -model.g.dot(outward)) * depth_ * model.spacing;
+            // The water above the particle: the outermost fluid particle of
+            // its own column (within dx/2 of the line along the normal), plus
+            // the outermost row's own depth.  A particle of the second row
+            // that the detector flags lies a spacing deeper than the top row
+            // and must get that depth's pressure, not the top row's; the
+            // column, not the whole support, so that a particle at the foot
+            // of a concave surface is not given its neighbours' height.
+            scalar above = 0;
+            const scalar column2 = 0.25 * model.spacing * model.spacing;
+            for (const std::int32_t* it = nl.begin(a); it != nl.end(a); ++it)
+            {
+                const auto b = static_cast<std::size_t>(*it);
+                if (!isFluid(p.type[b]))
+                    continue;
+                const Vector rba = p.position[b] - p.position[a];
+                const scalar along = rba.dot(outward);
+                if (along > above && rba.squaredNorm() < r2max &&
+                    rba.squaredNorm() - along * along < column2)
+                    above = along;
+            }
+            value[a] = model.rho0 * std::max<scalar>(0, -model.g.dot(outward)) *
+                       (depth_ * model.spacing + above);
         }
     }
 

@@ -4,8 +4,14 @@
 //   freeSurfacePressure { type zero; }
 //       P = 0 at the particle (the reference paper's);
 //   freeSurfacePressure { type hydrostaticOffset; depth 0.5; }
-//       P = rho0 max(0, -g.n) depth dx at a fluid surface particle, n its
-//       outward normal (-sum_b V_b grad W_ab, normalised).
+//       P = rho0 max(0, -g.n) (depth dx + h_a) at a fluid surface particle,
+//       n its outward normal (-sum_b grad W_ab over the fluid and wall
+//       particles, normalised), h_a the height along n of the outermost
+//       fluid particle in its column (within dx/2 of the line through a
+//       along n): 0 on the top row, dx on a second row that the detector
+//       flags.  The normal counts particles, not volumes: weighted by
+//       m/rho_b the sparse top row outweighs the rows below a second-row
+//       particle and n points down.
 // Why: the water's surface lies about dx/2 beyond the centres of the
 // particles that carry the Dirichlet condition, so P = 0 there puts the whole
 // pressure field rho g dx/2 low, and whenever a particle joins or leaves the

@@ -78,7 +78,7 @@ TEST(HydrostaticTankForceTarget, SideWallWithinOnePercentOfRhoGHSquaredOverTwo)
 
 // The same tank with the surface particles' pressure that of the water
 // above them (freeSurfacePressure hydrostaticOffset, depth 0.5 dx: the
-// surface half a spacing above the top row): measured 1228.7 N/m, 1.0020
+// surface half a spacing above the top row): measured 1227.7 N/m, 1.0012
 // rho g H^2 / 2.
 TEST(HydrostaticTankForce, SideWallWithinOnePercentWithTheSurfacePressureAtTheSurface)
 {

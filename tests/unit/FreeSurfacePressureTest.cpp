@@ -1,6 +1,8 @@
 // freeSurfacePressure hydrostaticOffset (dynamics/FreeSurfacePressure.hpp):
 // the top row of still water, half a spacing below the surface, gets
-// rho0 g dx/2; the zero type (the default) computes nothing.
+// rho0 g dx/2, and a particle of the second row that a detector flags gets
+// the pressure of its own depth, rho0 g 3 dx/2; the zero type (the default)
+// computes nothing.
 #include "dynamics/FreeSurfacePressure.hpp"
 #include "TestModel.hpp"
 #include "TwoDimensionalScene.hpp"
@@ -59,6 +61,29 @@ TEST(FreeSurfacePressure, TopRowOfStillWaterGetsItsDepthsHydrostaticPressure)
             EXPECT_EQ(value[a], 0); // not on the surface
     }
     EXPECT_GT(top, 10);
+
+    // The second row flagged as well (as a threshold near its summation
+    // density does, a particle at a time): its normal still points up,
+    // though its neighbours above are the sparse top row, and the water
+    // above it is one spacing more.  Measured before the normal was counted
+    // by particles rather than by volume: the normal pointed down and the
+    // value was 0, the top row's P = 0 condition a spacing too deep.
+    int second = 0;
+    for (std::size_t a = 0; a < p.size(); ++a)
+        if (p.position[a][1] > 10 * dx && p.position[a][1] < 11 * dx)
+            p.freeSurface[a] = 1;
+    model->compute(p, nl, m, value);
+    for (std::size_t a = 0; a < p.size(); ++a)
+    {
+        const Vector& r = p.position[a];
+        if (r[0] < 0.1 || r[0] > 0.5 || r[1] < 10 * dx)
+            continue;
+        const scalar depth = r[1] > 11 * dx ? 0.5 * dx : 1.5 * dx;
+        EXPECT_NEAR(value[a], m.rho0 * 9.81 * depth, 1e-6 * m.rho0 * 9.81 * dx)
+            << "at y = " << r[1];
+        second += r[1] < 11 * dx;
+    }
+    EXPECT_GT(second, 10);
     const Dictionary none =
         Dictionary::readString("FoamFile { object sphSchemes; }", "system/sphSchemes");
     EXPECT_FALSE(FreeSurfacePressure::New(none));

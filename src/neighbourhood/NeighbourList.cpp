@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <array>
 
+#include <omp.h>
+
 namespace isph
 {
 
@@ -39,25 +41,55 @@ void forEachAdjacentRow(const CellGrid& grid, const std::vector<std::size_t>& ce
     }
 }
 
-// Rows written in place in two parallel passes, without per-thread buffers:
-// count(i) gives row i's length, the lengths are summed into `offsets`, then
-// fill(i, first, last) writes row i into [first, last).
-template <class Count, class Fill>
-void buildRows(std::size_t n, std::vector<std::size_t>& offsets,
-               std::vector<std::int32_t>& neighbours, Count&& count, Fill&& fill)
-{
-    offsets.assign(n + 1, 0);
-#pragma omp parallel for schedule(dynamic, 256)
-    for (std::size_t i = 0; i < n; ++i)
-        offsets[i + 1] = count(i);
-    for (std::size_t i = 0; i < n; ++i)
-        offsets[i + 1] += offsets[i];
-    neighbours.resize(offsets[n]);
-#pragma omp parallel for schedule(dynamic, 256)
-    for (std::size_t i = 0; i < n; ++i)
-        fill(i, neighbours.data() + offsets[i], neighbours.data() + offsets[i + 1]);
-}
 } // namespace
+
+// Rows written in one parallel pass: each chunk of rows goes to the buffer of
+// the thread that takes it and stays there (no second pass, no copy).  A
+// row's candidates are visited once (the distance of each is computed once);
+// writing every candidate and advancing over the kept ones needs room for
+// them all, which bound(i) gives.  The rows and their contents are those of a
+// serial build, whatever thread took which chunk.
+template <class Bound, class Fill>
+void NeighbourList::buildRows(std::size_t n, Bound&& bound, Fill&& fill)
+{
+    const std::size_t chunks = (n + chunkRows - 1) / chunkRows;
+    rowStart_.resize(n);
+    rowCount_.resize(n);
+    chunkSource_.resize(chunks);
+    const auto threads = static_cast<std::size_t>(std::max(1, omp_get_max_threads()));
+    if (rowBuffers_.size() < threads)
+        rowBuffers_.resize(threads);
+    std::size_t pairs = 0;
+#pragma omp parallel reduction(+ : pairs)
+    {
+        const auto thread = static_cast<std::size_t>(omp_get_thread_num());
+        std::vector<std::int32_t>& buffer = rowBuffers_[thread];
+        std::size_t used = 0;
+#pragma omp for schedule(dynamic, 1)
+        for (std::size_t c = 0; c < chunks; ++c)
+        {
+            chunkSource_[c] = {thread, used};
+            const std::size_t chunkStart = used;
+            const std::size_t last = std::min(n, (c + 1) * chunkRows);
+            for (std::size_t i = c * chunkRows; i < last; ++i)
+            {
+                const std::size_t room = bound(i);
+                if (used + room > buffer.size())
+                    buffer.resize(std::max(2 * buffer.size(), used + room));
+                const std::size_t k = fill(i, buffer.data() + used);
+                rowStart_[i] = static_cast<std::uint32_t>(used - chunkStart);
+                rowCount_[i] = static_cast<std::uint32_t>(k);
+                used += k;
+            }
+        }
+        pairs += used;
+    }
+    // The buffers no longer grow: the chunks' first rows can be pointed at.
+    chunkBase_.resize(chunks);
+    for (std::size_t c = 0; c < chunks; ++c)
+        chunkBase_[c] = rowBuffers_[chunkSource_[c].thread].data() + chunkSource_[c].start;
+    pairCount_ = pairs;
+}
 
 void NeighbourList::build(ParticleSet& particles, scalar radius, bool dummyRows)
 {
@@ -122,33 +154,36 @@ void NeighbourList::build(ParticleSet& particles, scalar radius, bool dummyRows)
         return wet;
     };
 
+    // A row's candidates: the particles of its adjacent rows of cells.
+    const auto candidates = [&](std::size_t i)
+    {
+        std::size_t k = 0;
+        forEachAdjacentRow(grid_, cellStart_, grid_.cellCoordinates(pos[i]), nx,
+                           [&](std::size_t first, std::size_t last) { k += last - first; });
+        return k;
+    };
     rowKept_.assign(n, 0);
     buildRows(
-        n, offsets_, neighbours_,
+        n,
         [&](std::size_t i)
         {
-            if (!needsRow(i))
-                return std::size_t(0);
-            rowKept_[i] = 1;
-            std::size_t k = 0;
-            visit(i, [&](std::size_t, std::size_t keep) { k += keep; });
-            return k;
+            rowKept_[i] = needsRow(i) ? 1 : 0;
+            return rowKept_[i] ? candidates(i) : 0;
         },
-        [&](std::size_t i, std::int32_t* out, std::int32_t* const rowEnd)
+        [&](std::size_t i, std::int32_t* out)
         {
             if (!rowKept_[i])
-                return;
+                return std::size_t(0);
             // Each candidate is written to the next free slot, which only a
-            // neighbour then claims; the row's last slot is followed by the
-            // next row's, another thread's, so nothing is written once the
-            // row is full.
+            // neighbour then claims.
+            std::int32_t* const first = out;
             visit(i,
                   [&](std::size_t j, std::size_t keep)
                   {
-                      if (out != rowEnd)
-                          *out = static_cast<std::int32_t>(j);
+                      *out = static_cast<std::int32_t>(j);
                       out += keep;
                   });
+            return static_cast<std::size_t>(out - first);
         });
 }
 
@@ -166,30 +201,50 @@ void NeighbourList::keepWithin(const NeighbourList& from, const std::vector<Vect
             (position[i] - position[static_cast<std::size_t>(j)]).squaredNorm() < r2max);
     };
     buildRows(
-        from.size(), offsets_, neighbours_,
-        [&](std::size_t i)
+        from.size(), [&](std::size_t i) { return from.count(i); },
+        [&](std::size_t i, std::int32_t* out)
         {
-            std::size_t k = 0;
+            std::int32_t* const first = out;
             for (const std::int32_t* it = from.begin(i); it != from.end(i); ++it)
-                k += inside(i, *it);
-            return k;
-        },
-        [&](std::size_t i, std::int32_t* out, std::int32_t* const rowEnd)
-        {
-            // The row stops when it is full: no write reaches the next row.
-            for (const std::int32_t* it = from.begin(i); it != from.end(i) && out != rowEnd; ++it)
             {
                 *out = *it;
                 out += inside(i, *it);
             }
+            return static_cast<std::size_t>(out - first);
         });
+}
+
+NeighbourList& NeighbourList::operator=(const NeighbourList& other)
+{
+    if (this == &other)
+        return *this;
+    radius_ = other.radius_;
+    grid_ = other.grid_;
+    order_ = other.order_;
+    cellStart_ = other.cellStart_;
+    fluidBefore_ = other.fluidBefore_;
+    rowKept_ = other.rowKept_;
+    rowBuffers_ = other.rowBuffers_;
+    chunkSource_ = other.chunkSource_;
+    rowStart_ = other.rowStart_;
+    rowCount_ = other.rowCount_;
+    pairCount_ = other.pairCount_;
+    chunkBase_.resize(chunkSource_.size());
+    for (std::size_t c = 0; c < chunkSource_.size(); ++c)
+        chunkBase_[c] = rowBuffers_[chunkSource_[c].thread].data() + chunkSource_[c].start;
+    return *this;
 }
 
 std::size_t NeighbourList::bytes() const
 {
+    std::size_t rows = 0;
+    for (const auto& buffer : rowBuffers_)
+        rows += buffer.capacity() * sizeof(std::int32_t);
     return order_.capacity() * sizeof(std::size_t) + cellStart_.capacity() * sizeof(std::size_t) +
-           offsets_.capacity() * sizeof(std::size_t) +
-           neighbours_.capacity() * sizeof(std::int32_t) +
+           rowStart_.capacity() * sizeof(std::uint32_t) +
+           rowCount_.capacity() * sizeof(std::uint32_t) +
+           chunkSource_.capacity() * sizeof(ChunkSource) +
+           chunkBase_.capacity() * sizeof(const std::int32_t*) + rows +
            fluidBefore_.capacity() * sizeof(std::uint32_t) + rowKept_.capacity();
 }
 

@@ -1,9 +1,10 @@
 #pragma once
-// Pair lists in compressed-row form: the neighbours j of each particle i
-// within the search radius (i itself excluded).  Built once a step from a
-// cell-sorted particle set and reused by every sweep of that step; sweeps
-// recompute distances, so a list built with a skin stays valid while no
-// particle has moved more than half the skin.
+// Pair lists: the neighbours j of each particle i within the search radius
+// (i itself excluded), in ascending j.  Rows are stored chunk by chunk (256
+// consecutive rows contiguous, in the buffer of the thread that wrote them).  Built once a step
+// from a cell-sorted particle set and reused by every sweep of that step; sweeps recompute
+// distances, so a list built with a skin stays valid while no particle has moved more than half the
+// skin.
 #include "core/Types.hpp"
 #include "neighbourhood/CellGrid.hpp"
 
@@ -18,6 +19,13 @@ struct ParticleSet;
 class NeighbourList
 {
 public:
+    NeighbourList() = default;
+    // A copy points its rows at its own buffers (chunkBase_ holds pointers).
+    NeighbourList(const NeighbourList& other) { *this = other; }
+    NeighbourList& operator=(const NeighbourList& other);
+    NeighbourList(NeighbourList&&) noexcept = default;
+    NeighbourList& operator=(NeighbourList&&) noexcept = default;
+
     // Sorts `particles` by cell (reordering every field) and lists, for each
     // fluid particle and each wall particle (dummy too with dummyRows) with
     // fluid in its adjacent cells, its neighbours within `radius`.  Rows of
@@ -34,14 +42,17 @@ public:
     // pairs and the branch was mispredicted (ProjectionStep.cpp).
     void keepWithin(const NeighbourList& from, const std::vector<Vector>& position, scalar radius);
 
-    std::size_t size() const { return offsets_.empty() ? 0 : offsets_.size() - 1; }
+    std::size_t size() const { return rowCount_.size(); }
     scalar radius() const { return radius_; }
 
-    // Neighbours of i: [begin(i), end(i)) in neighbours().
-    const std::int32_t* begin(std::size_t i) const { return neighbours_.data() + offsets_[i]; }
-    const std::int32_t* end(std::size_t i) const { return neighbours_.data() + offsets_[i + 1]; }
-    std::size_t count(std::size_t i) const { return offsets_[i + 1] - offsets_[i]; }
-    std::size_t pairCount() const { return neighbours_.size(); }
+    // Neighbours of i: [begin(i), end(i)).
+    const std::int32_t* begin(std::size_t i) const
+    {
+        return chunkBase_[i / chunkRows] + rowStart_[i];
+    }
+    const std::int32_t* end(std::size_t i) const { return begin(i) + rowCount_[i]; }
+    std::size_t count(std::size_t i) const { return rowCount_[i]; }
+    std::size_t pairCount() const { return pairCount_; }
 
     // Reorders a per-particle array the way the last build reordered the
     // particles (for state kept outside the ParticleSet).
@@ -57,14 +68,31 @@ public:
     std::size_t bytes() const;
 
 private:
+    // Writes the rows: bound(i) at least row i's length, fill(i, out) writes
+    // row i from out and returns its length (NeighbourList.cpp).
+    template <class Bound, class Fill> void buildRows(std::size_t n, Bound&& bound, Fill&& fill);
+    static constexpr std::size_t chunkRows = 256;
+    struct ChunkSource
+    {
+        std::size_t thread;
+        std::size_t start;
+    };
+
     scalar radius_ = 0;
     CellGrid grid_;
     std::vector<std::size_t> order_;
     std::vector<std::size_t> cellStart_;
-    std::vector<std::size_t> offsets_;
-    std::vector<std::int32_t> neighbours_;
     std::vector<std::uint32_t> fluidBefore_;
     std::vector<std::uint8_t> rowKept_;
+    // The rows, in the buffers of the threads that wrote them, kept from step
+    // to step so that a step allocates nothing once they have grown; row i
+    // starts rowStart_[i] after its chunk's first row.
+    std::vector<std::vector<std::int32_t>> rowBuffers_;
+    std::vector<ChunkSource> chunkSource_;
+    std::vector<const std::int32_t*> chunkBase_;
+    std::vector<std::uint32_t> rowStart_;
+    std::vector<std::uint32_t> rowCount_;
+    std::size_t pairCount_ = 0;
 };
 
 } // namespace isph

@@ -5,6 +5,7 @@
 
 #include <omp.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 
@@ -18,11 +19,21 @@ WallForceSampler::WallForceSampler(const ParticleSet& p, const std::vector<WallF
     if (weight.size() != p.size())
         throw FatalError("WallForceSampler: " + std::to_string(weight.size()) + " weights for " +
                          std::to_string(p.size()) + " particles");
+    label maxId = -1;
+    for (std::size_t i = 0; i < p.size(); ++i)
+        if (!isFluid(p.type[i]))
+        {
+            if (p.id[i] < 0)
+                throw FatalError("WallForceSampler: a solid particle without an id (" +
+                                 std::to_string(p.id[i]) + ")");
+            maxId = std::max(maxId, p.id[i]);
+        }
+    slotOfId_.assign(static_cast<std::size_t>(maxId + 1), -1);
     for (std::size_t i = 0; i < p.size(); ++i)
     {
         if (isFluid(p.type[i]))
             continue;
-        slotOfId_.emplace(p.id[i], position_.size());
+        slotOfId_[static_cast<std::size_t>(p.id[i])] = static_cast<std::int64_t>(position_.size());
         position_.push_back(p.position[i]);
         std::size_t share = 0;
         if (weight[i] == WallForceWeight::Identity())
@@ -39,6 +50,36 @@ WallForceSampler::WallForceSampler(const ParticleSet& p, const std::vector<WallF
         return;
     grid_.fit(position_, kernel_.radius());
     grid_.sortByCell(position_, order_, cellStart_);
+    // The selected slots by the same cells: a stable sort of a subset keeps
+    // the full sort's order within each cell.
+    std::vector<Vector> selectedPosition;
+    std::vector<std::size_t> selectedSlot;
+    for (std::size_t s = 0; s < position_.size(); ++s)
+        if (share_[s] != 0)
+        {
+            selectedPosition.push_back(position_[s]);
+            selectedSlot.push_back(s);
+        }
+    grid_.sortByCell(selectedPosition, selectedOrder_, selectedCellStart_);
+    for (std::size_t& q : selectedOrder_)
+        q = selectedSlot[q];
+    selectedNear_.assign(grid_.cellCount(), 0);
+    int around = 1;
+    for (int d = 0; d < dim; ++d)
+        around *= 3;
+    for (const Vector& r : selectedPosition)
+    {
+        const std::array<long, dim> centre = grid_.cellCoordinates(r);
+        for (int k = 0; k < around; ++k)
+        {
+            std::array<long, dim> c{};
+            int code = k;
+            for (int d = 0; d < dim; ++d, code /= 3)
+                c[d] = centre[d] + code % 3 - 1;
+            if (grid_.inside(c))
+                selectedNear_[grid_.linearIndex(c)] = 1;
+        }
+    }
 }
 
 std::vector<WallForceWeight> WallForceSampler::weights(const std::vector<std::uint8_t>& selected)
@@ -62,11 +103,13 @@ WallForce WallForceSampler::sample(const ParticleSet& p, const WallForceTerms& t
     {
         if (isFluid(p.type[i]))
             continue;
-        const auto found = slotOfId_.find(p.id[i]);
-        if (found == slotOfId_.end())
+        const label id = p.id[i];
+        if (id < 0 || static_cast<std::size_t>(id) >= slotOfId_.size() ||
+            slotOfId_[static_cast<std::size_t>(id)] < 0)
             continue;
-        density[found->second] = p.density[i];
-        pOverRho2[found->second] = p.pressure[i] / (p.density[i] * p.density[i]);
+        const auto slot = static_cast<std::size_t>(slotOfId_[static_cast<std::size_t>(id)]);
+        density[slot] = p.density[i];
+        pOverRho2[slot] = p.pressure[i] / (p.density[i] * p.density[i]);
     }
 
     const scalar m = terms.mass;
@@ -86,6 +129,8 @@ WallForce WallForceSampler::sample(const ParticleSet& p, const WallForceTerms& t
     const std::size_t shares = shared_.size();
     std::vector<WallForce> partial(static_cast<std::size_t>(threads) * (1 + shares));
     const std::size_t n = p.size();
+    const std::vector<std::size_t>& candidateOrder = friction ? order_ : selectedOrder_;
+    const std::vector<std::size_t>& candidateStart = friction ? cellStart_ : selectedCellStart_;
 #pragma omp parallel num_threads(threads)
     {
         WallForce* const sums =
@@ -96,18 +141,20 @@ WallForce WallForceSampler::sample(const ParticleSet& p, const WallForceTerms& t
             if (!isFluid(p.type[a]))
                 continue;
             const Vector& ra = p.position[a];
+            const std::array<long, dim> c = grid_.cellCoordinates(ra);
+            if (!friction && grid_.inside(c) && !selectedNear_[grid_.linearIndex(c)])
+                continue;
             const scalar pa = p.pressure[a] / (p.density[a] * p.density[a]);
             scalar nearest2 = reach2;
             std::size_t nearest = slots;
             Vector normal = Vector::Zero();
-            const std::array<long, dim> c = grid_.cellCoordinates(ra);
             grid_.forEachCellAround(
-                c, cellStart_,
+                c, candidateStart,
                 [&](std::size_t first, std::size_t last)
                 {
                     for (std::size_t q = first; q < last; ++q)
                     {
-                        const std::size_t s = order_[q];
+                        const std::size_t s = candidateOrder[q];
                         const Vector ras = ra - position_[s];
                         const scalar r2 = ras.squaredNorm();
                         if (r2 >= r2max || r2 == 0)

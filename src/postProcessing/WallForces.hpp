@@ -54,7 +54,6 @@
 #include "neighbourhood/CellGrid.hpp"
 
 #include <cstdint>
-#include <unordered_map>
 #include <vector>
 
 namespace isph
@@ -116,11 +115,22 @@ private:
     // By slot: 0 not summed, 1 summed whole, k + 2: shared, weight shared_[k].
     std::vector<std::size_t> share_;
     std::vector<WallForceWeight> shared_;
-    std::unordered_map<label, std::size_t> slotOfId_;
+    // The slot of each solid id (index: the id; -1: not a solid particle),
+    // looked up for every solid particle at every sample.
+    std::vector<std::int64_t> slotOfId_;
     std::size_t selectedCount_ = 0;
     CellGrid grid_;
     std::vector<std::size_t> order_;     // slots sorted by cell
     std::vector<std::size_t> cellStart_; // first sorted slot of each cell
+    // The same grid's cells holding only the slots with a weight, in the same
+    // order: without the friction law (which looks for the nearest solid of
+    // all) the others add nothing, and most of a tank's solid is not the wall
+    // asked for.
+    std::vector<std::size_t> selectedOrder_;
+    std::vector<std::size_t> selectedCellStart_;
+    // By cell: whether a selected slot lies in it or a cell around it; a
+    // fluid particle in a cell without one adds nothing (the water's bulk).
+    std::vector<std::uint8_t> selectedNear_;
 };
 
 } // namespace isph

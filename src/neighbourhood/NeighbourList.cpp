@@ -49,8 +49,14 @@ void forEachAdjacentRow(const CellGrid& grid, const std::vector<std::size_t>& ce
 // writing every candidate and advancing over the kept ones needs room for
 // them all, which bound(i) gives.  The rows and their contents are those of a
 // serial build, whatever thread took which chunk.
+//
+// The buffers are sized here, by this thread, for a share of `expected`
+// pairs each with a quarter to spare: a buffer grown inside the parallel
+// region comes from its thread's allocator arena, and the blocks it leaves
+// there stay resident (growing them there raised the resident memory of the
+// 80 000-particle dam break from 1.61 to 1.83 kB a particle).
 template <class Bound, class Fill>
-void NeighbourList::buildRows(std::size_t n, Bound&& bound, Fill&& fill)
+void NeighbourList::buildRows(std::size_t n, std::size_t expected, Bound&& bound, Fill&& fill)
 {
     const std::size_t chunks = (n + chunkRows - 1) / chunkRows;
     rowStart_.resize(n);
@@ -59,6 +65,10 @@ void NeighbourList::buildRows(std::size_t n, Bound&& bound, Fill&& fill)
     const auto threads = static_cast<std::size_t>(std::max(1, omp_get_max_threads()));
     if (rowBuffers_.size() < threads)
         rowBuffers_.resize(threads);
+    const std::size_t share = expected / threads + expected / (4 * threads) + 4096;
+    for (std::size_t t = 0; t < threads; ++t)
+        if (rowBuffers_[t].size() < share)
+            rowBuffers_[t].resize(share);
     std::size_t pairs = 0;
 #pragma omp parallel reduction(+ : pairs)
     {
@@ -74,8 +84,8 @@ void NeighbourList::buildRows(std::size_t n, Bound&& bound, Fill&& fill)
             for (std::size_t i = c * chunkRows; i < last; ++i)
             {
                 const std::size_t room = bound(i);
-                if (used + room > buffer.size())
-                    buffer.resize(std::max(2 * buffer.size(), used + room));
+                if (used + room > buffer.size()) // more than its share: rare
+                    buffer.resize(used + room + buffer.size() / 4);
                 const std::size_t k = fill(i, buffer.data() + used);
                 rowStart_[i] = static_cast<std::uint32_t>(used - chunkStart);
                 rowCount_[i] = static_cast<std::uint32_t>(k);
@@ -163,8 +173,22 @@ void NeighbourList::build(ParticleSet& particles, scalar radius, bool dummyRows)
         return k;
     };
     rowKept_.assign(n, 0);
+    // The pairs to expect: the last build's, or on the first the candidates
+    // times the part of the adjacent cells the search sphere fills (pi/9 in
+    // 2D, 4 pi/81 in 3D) for particles spread evenly.
+    std::size_t expected = pairCount_;
+    if (expected == 0)
+    {
+        std::size_t all = 0;
+#pragma omp parallel for schedule(static) reduction(+ : all)
+        for (std::size_t i = 0; i < n; ++i)
+            if (needsRow(i))
+                all += candidates(i);
+        const double part = dim == 2 ? 3.14159265 / 9 : 4 * 3.14159265 / 81;
+        expected = static_cast<std::size_t>(part * static_cast<double>(all));
+    }
     buildRows(
-        n,
+        n, expected,
         [&](std::size_t i)
         {
             rowKept_[i] = needsRow(i) ? 1 : 0;
@@ -201,7 +225,8 @@ void NeighbourList::keepWithin(const NeighbourList& from, const std::vector<Vect
             (position[i] - position[static_cast<std::size_t>(j)]).squaredNorm() < r2max);
     };
     buildRows(
-        from.size(), [&](std::size_t i) { return from.count(i); },
+        from.size(), pairCount_ > 0 ? pairCount_ : from.pairCount(),
+        [&](std::size_t i) { return from.count(i); },
         [&](std::size_t i, std::int32_t* out)
         {
             std::int32_t* const first = out;

@@ -70,7 +70,9 @@ public:
 private:
     // Writes the rows: bound(i) at least row i's length, fill(i, out) writes
     // row i from out and returns its length (NeighbourList.cpp).
-    template <class Bound, class Fill> void buildRows(std::size_t n, Bound&& bound, Fill&& fill);
+    // expected: about how many pairs (NeighbourList.cpp sizes the buffers by it).
+    template <class Bound, class Fill>
+    void buildRows(std::size_t n, std::size_t expected, Bound&& bound, Fill&& fill);
     static constexpr std::size_t chunkRows = 256;
     struct ChunkSource
     {

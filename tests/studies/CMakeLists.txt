@@ -42,6 +42,11 @@ endfunction()
 # tutorials/solitaryWaveRunup/README.md): eight 2 s tank runs, about 3 minutes.
 isph_shell_study(stillWaterPressureNoise)
 
+# The hydrostatic tank to t = 2 s with and without the surface offset (issue #23;
+# tutorials/hydrostaticTank/README.md, docs/stillWaterTank.md): four runs, about
+# 40 s on one thread.
+isph_shell_study(stillWaterTank)
+
 # A solitary wave on a flat bed, with the tutorial's schemes and with the
 # corrected surface gradient (issue #5; tutorials/solitaryWaveRunup/README.md):
 # two runs to t sqrt(g/d) = 16, about 8 minutes.

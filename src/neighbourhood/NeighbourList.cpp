@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 
 #include <omp.h>
 
@@ -94,6 +95,26 @@ void NeighbourList::buildRows(std::size_t n, std::size_t expected, Bound&& bound
         }
         pairs += used;
     }
+    // A buffer more than twice its share of this build (a first build's
+    // estimate too high, or a thread that once took more than its share) is
+    // cut back to the share with a quarter to spare.
+    const std::size_t keep = pairs / threads + pairs / (4 * threads) + 4096;
+    for (std::size_t t = 0; t < threads; ++t)
+        if (rowBuffers_[t].size() > 2 * keep)
+        {
+            std::size_t used = 0;
+            for (std::size_t c = 0; c < chunks; ++c)
+                if (chunkSource_[c].thread == t)
+                    used = std::max(used, chunkSource_[c].start +
+                                              static_cast<std::size_t>(
+                                                  rowStart_[std::min(n, (c + 1) * chunkRows) - 1]) +
+                                              rowCount_[std::min(n, (c + 1) * chunkRows) - 1]);
+            if (used <= keep)
+            {
+                rowBuffers_[t].resize(keep);
+                rowBuffers_[t].shrink_to_fit();
+            }
+        }
     // The buffers no longer grow: the chunks' first rows can be pointed at.
     chunkBase_.resize(chunks);
     for (std::size_t c = 0; c < chunks; ++c)
@@ -225,7 +246,10 @@ void NeighbourList::keepWithin(const NeighbourList& from, const std::vector<Vect
             (position[i] - position[static_cast<std::size_t>(j)]).squaredNorm() < r2max);
     };
     buildRows(
-        from.size(), pairCount_ > 0 ? pairCount_ : from.pairCount(),
+        from.size(),
+        pairCount_ > 0 ? pairCount_
+                       : static_cast<std::size_t>(static_cast<double>(from.pairCount()) *
+                                                  std::pow(radius / from.radius(), dim)),
         [&](std::size_t i) { return from.count(i); },
         [&](std::size_t i, std::int32_t* out)
         {

@@ -30,12 +30,9 @@ public:
         return (r.array() >= origin_.array()).all() && (r.array() < end_.array()).all();
     }
 
-    // Calls f(first, last) with the sorted index range [cellStart[cell],
-    // cellStart[cell + 1]) of each of the 3^dim cells round `centre` that lie
-    // inside the grid (the neighbour search of a point against sorted points).
-    template <class F>
-    void forEachCellAround(const std::array<long, dim>& centre,
-                           const std::vector<std::size_t>& cellStart, F&& f) const
+    // Calls f(index) with the linear index of each of the 3^dim cells round
+    // `centre` that lie inside the grid.
+    template <class F> void forEachCellIndexAround(const std::array<long, dim>& centre, F&& f) const
     {
         std::array<long, dim> k{};
         k.fill(-1);
@@ -45,10 +42,7 @@ public:
             for (int d = 0; d < dim; ++d)
                 cell[d] = centre[d] + k[d];
             if (inside(cell))
-            {
-                const std::size_t index = linearIndex(cell);
-                f(cellStart[index], cellStart[index + 1]);
-            }
+                f(linearIndex(cell));
             int d = 0;
             while (d < dim && k[d] == 1)
                 k[d++] = -1;
@@ -56,6 +50,17 @@ public:
                 return;
             ++k[d];
         }
+    }
+
+    // Calls f(first, last) with the sorted index range [cellStart[cell],
+    // cellStart[cell + 1]) of each of the 3^dim cells round `centre` that lie
+    // inside the grid (the neighbour search of a point against sorted points).
+    template <class F>
+    void forEachCellAround(const std::array<long, dim>& centre,
+                           const std::vector<std::size_t>& cellStart, F&& f) const
+    {
+        forEachCellIndexAround(centre, [&](std::size_t index)
+                               { f(cellStart[index], cellStart[index + 1]); });
     }
 
     // Sort order of the positions by cell (stable counting sort) and the first

@@ -51,7 +51,7 @@ void forEachAdjacentRow(const CellGrid& grid, const std::vector<std::size_t>& ce
 // them all, which bound(i) gives.  The rows and their contents are those of a
 // serial build, whatever thread took which chunk.
 //
-// The buffers are sized here, by this thread, for a share of `expected`
+// The buffers are sized here, before the parallel region, for a share of `expected`
 // pairs each with a quarter to spare: a buffer grown inside the parallel
 // region comes from its thread's allocator arena, and the blocks it leaves
 // there stay resident (growing them there raised the resident memory of the
@@ -66,6 +66,7 @@ void NeighbourList::buildRows(std::size_t n, std::size_t expected, Bound&& bound
     const auto threads = static_cast<std::size_t>(std::max(1, omp_get_max_threads()));
     if (rowBuffers_.size() < threads)
         rowBuffers_.resize(threads);
+    threadUsed_.assign(threads, 0);
     const std::size_t share = expected / threads + expected / (4 * threads) + 4096;
     for (std::size_t t = 0; t < threads; ++t)
         if (rowBuffers_[t].size() < share)
@@ -94,26 +95,17 @@ void NeighbourList::buildRows(std::size_t n, std::size_t expected, Bound&& bound
             }
         }
         pairs += used;
+        threadUsed_[thread] = used;
     }
     // A buffer more than twice its share of this build (a first build's
     // estimate too high, or a thread that once took more than its share) is
     // cut back to the share with a quarter to spare.
     const std::size_t keep = pairs / threads + pairs / (4 * threads) + 4096;
     for (std::size_t t = 0; t < threads; ++t)
-        if (rowBuffers_[t].size() > 2 * keep)
+        if (rowBuffers_[t].size() > 2 * keep && threadUsed_[t] <= keep)
         {
-            std::size_t used = 0;
-            for (std::size_t c = 0; c < chunks; ++c)
-                if (chunkSource_[c].thread == t)
-                    used = std::max(used, chunkSource_[c].start +
-                                              static_cast<std::size_t>(
-                                                  rowStart_[std::min(n, (c + 1) * chunkRows) - 1]) +
-                                              rowCount_[std::min(n, (c + 1) * chunkRows) - 1]);
-            if (used <= keep)
-            {
-                rowBuffers_[t].resize(keep);
-                rowBuffers_[t].shrink_to_fit();
-            }
+            rowBuffers_[t].resize(keep);
+            rowBuffers_[t].shrink_to_fit();
         }
     // The buffers no longer grow: the chunks' first rows can be pointed at.
     chunkBase_.resize(chunks);
@@ -205,7 +197,8 @@ void NeighbourList::build(ParticleSet& particles, scalar radius, bool dummyRows)
         for (std::size_t i = 0; i < n; ++i)
             if (needsRow(i))
                 all += candidates(i);
-        const double part = dim == 2 ? 3.14159265 / 9 : 4 * 3.14159265 / 81;
+        const double pi = 3.14159265358979;
+        const double part = dim == 2 ? pi / 9 : 4 * pi / 81;
         expected = static_cast<std::size_t>(part * static_cast<double>(all));
     }
     buildRows(
@@ -274,6 +267,7 @@ NeighbourList& NeighbourList::operator=(const NeighbourList& other)
     fluidBefore_ = other.fluidBefore_;
     rowKept_ = other.rowKept_;
     rowBuffers_ = other.rowBuffers_;
+    threadUsed_ = other.threadUsed_;
     chunkSource_ = other.chunkSource_;
     rowStart_ = other.rowStart_;
     rowCount_ = other.rowCount_;

@@ -90,6 +90,7 @@ private:
     // to step so that a step allocates nothing once they have grown; row i
     // starts rowStart_[i] after its chunk's first row.
     std::vector<std::vector<std::int32_t>> rowBuffers_;
+    std::vector<std::size_t> threadUsed_; // the last build's entries in each buffer
     std::vector<ChunkSource> chunkSource_;
     std::vector<const std::int32_t*> chunkBase_;
     std::vector<std::uint32_t> rowStart_;

@@ -64,22 +64,9 @@ WallForceSampler::WallForceSampler(const ParticleSet& p, const std::vector<WallF
     for (std::size_t& q : selectedOrder_)
         q = selectedSlot[q];
     selectedNear_.assign(grid_.cellCount(), 0);
-    int around = 1;
-    for (int d = 0; d < dim; ++d)
-        around *= 3;
     for (const Vector& r : selectedPosition)
-    {
-        const std::array<long, dim> centre = grid_.cellCoordinates(r);
-        for (int k = 0; k < around; ++k)
-        {
-            std::array<long, dim> c{};
-            int code = k;
-            for (int d = 0; d < dim; ++d, code /= 3)
-                c[d] = centre[d] + code % 3 - 1;
-            if (grid_.inside(c))
-                selectedNear_[grid_.linearIndex(c)] = 1;
-        }
-    }
+        grid_.forEachCellIndexAround(grid_.cellCoordinates(r),
+                                     [&](std::size_t cell) { selectedNear_[cell] = 1; });
 }
 
 std::vector<WallForceWeight> WallForceSampler::weights(const std::vector<std::uint8_t>& selected)

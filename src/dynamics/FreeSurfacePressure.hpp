@@ -12,6 +12,25 @@
 //       flags.  The normal counts particles, not volumes: weighted by
 //       m/rho_b the sparse top row outweighs the rows below a second-row
 //       particle and n points down.
+//   freeSurfacePressure { type ghostFluid; distance 0.5; minDensityRatio 0.7; }
+//       P = 0 at the distance d_a beyond each particle near the surface,
+//       not at the particle: the free-surface particles are unknowns of the
+//       equation, and each fluid particle that is flagged or has a flagged
+//       fluid neighbour gains the ghost-fluid term that
+//       pressure/PressurePoissonEquation.hpp (SurfaceCondition) derives,
+//       with d_a = distance dx + h_a (h_a as above along the isobar normal,
+//       -grad P/|grad P| of the pressure so far: the rows below the top one
+//       miss support too); a flagged wall particle gets distance dx.  A
+//       flagged particle below minDensityRatio rho0 is spray and keeps
+//       P = 0 (the impact of tutorials/damBreakImpact stopped on the energy
+//       guard after 871 steps with 0.5, after 498 with none).  Nothing is assumed about the
+//       acceleration: the particle's P is what its own equation gives with its source
+//       (dynamics/PressureSource.hpp, surfaceUnknowns), and its gradient
+//       is completed by the same ghosts (completeGradient).  Measured
+//       (docs/stillWaterTank.md, docs/pressure.md): it holds the still
+//       tank's pressure level (side-wall force within 0.1 %) but moves the
+//       tank more than zero does, and the impact is four times as noisy;
+//       no preset uses it.
 // Why: the water's surface lies about dx/2 beyond the centres of the
 // particles that carry the Dirichlet condition, so P = 0 there puts the whole
 // pressure field rho g dx/2 low, and whenever a particle joins or leaves the
@@ -38,9 +57,30 @@ class FreeSurfacePressure
 {
 public:
     virtual ~FreeSurfacePressure() = default;
-    // The Dirichlet value of every free-surface particle (others 0).
+    // The Dirichlet value of every free-surface particle (others 0), or with
+    // ghost() the ghost distance of every particle (0: none) and in `normal`
+    // the outward normal its ghosts continue P along.
     virtual void compute(const ParticleSet& particles, const NeighbourList& neighbours,
-                         const SphModel& model, std::vector<scalar>& value) const = 0;
+                         const SphModel& model, std::vector<scalar>& value,
+                         std::vector<Vector>& normal) const = 0;
+
+    // True: compute() gives each particle the distance d_a beyond it at which
+    // P = 0, the free-surface particles being unknowns (SurfaceCondition);
+    // false: Dirichlet values.
+    virtual bool ghost() const { return false; }
+
+    // ghost(): replaces grad(P)/rho of the free-surface fluid particles
+    // (surfacePressureGradient's, on entry) by the difference form over the
+    // particle's neighbours completed by the same ghost particles as the
+    // equation's (distance, normal: compute()'s), so that the particle's P, which
+    // its equation fixed with the ghosts in, acts on it with them (without
+    // them a surface particle whose P drops is pushed further out, and the
+    // still tank blew up in 0.2 s).  Others: nothing.
+    virtual void completeGradient(const ParticleSet&, const NeighbourList&, const SphModel&,
+                                  const std::vector<scalar>& /*distance*/,
+                                  const std::vector<Vector>& /*normal*/, std::vector<Vector>&) const
+    {
+    }
 
     // The model sphSchemes.freeSurfacePressure names; null for zero (the default).
     static std::unique_ptr<FreeSurfacePressure> New(const Dictionary& sphSchemes,

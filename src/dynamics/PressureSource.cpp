@@ -29,7 +29,7 @@ public:
     }
 
     void compute(const ParticleSet& p, const NeighbourList& nl, const SphModel& model, scalar dt,
-                 std::vector<scalar>& source) const override
+                 std::vector<scalar>& source, bool surfaceUnknowns) const override
     {
         const std::size_t n = p.size();
         const auto dummy = static_cast<std::uint8_t>(ParticleType::dummy);
@@ -40,7 +40,7 @@ public:
 #pragma omp parallel for schedule(static)
         for (std::size_t a = 0; a < n; ++a)
         {
-            if (p.type[a] == dummy || p.freeSurface[a])
+            if (p.type[a] == dummy || (p.freeSurface[a] && !surfaceUnknowns))
                 continue;
             scalar divergence = 0; // rho_a div(u*)_a
             bool touchesSurface = false;
@@ -67,7 +67,7 @@ public:
                 }
             }
             scalar densityError = p.density[a] - model.rho0;
-            if (compressionOnly_ && touchesSurface && densityError < 0)
+            if (((compressionOnly_ && touchesSurface) || p.freeSurface[a]) && densityError < 0)
                 densityError = 0;
             if (holdSparseInterior_)
                 densityError = std::max(densityError, floorError_ * model.rho0);

@@ -46,10 +46,15 @@ public:
     virtual ~PressureSource() = default;
 
     // s_a for every particle that is an unknown of the equation (not a
-    // dummy, not on the free surface); other entries are left at 0.
-    // Needs rho* and the free-surface flags of this step.
+    // dummy; not on the free surface unless surfaceUnknowns); other entries
+    // are left at 0.  Needs rho* and the free-surface flags of this step.
+    // surfaceUnknowns (freeSurfacePressure ghostFluid): the free-surface
+    // particles are unknowns too, and their density term counts compression
+    // only, whatever nearSurface says: their support reaches into the air,
+    // so their deficit is the kernel's truncation, not expansion.
     virtual void compute(const ParticleSet& particles, const NeighbourList& neighbours,
-                         const SphModel& model, scalar dt, std::vector<scalar>& source) const = 0;
+                         const SphModel& model, scalar dt, std::vector<scalar>& source,
+                         bool surfaceUnknowns = false) const = 0;
 
     // The source sphSchemes.pressureSource names (densityInvariant when absent).
     static std::unique_ptr<PressureSource> New(const Dictionary& sphSchemes, const SphModel& model,

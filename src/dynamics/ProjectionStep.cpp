@@ -123,7 +123,9 @@ void solveDensityCorrection(SolverFields& f, const SphModel& model, const SphSch
     ParticleSet& p = f.particles;
     {
         ScopedTimer timer(f.times.assembly);
-        schemes.densityCorrection->compute(p, f.support, model, dt, f.source);
+        schemes.densityCorrection->compute(p, f.support, model, dt, f.source,
+                                           schemes.freeSurfacePressure &&
+                                               schemes.freeSurfacePressure->ghost());
         f.poisson.setSource(f.source);
     }
     {
@@ -141,6 +143,9 @@ void solveDensityCorrection(SolverFields& f, const SphModel& model, const SphSch
     schemes.wallPressure->apply(p, f.support, model, f.wallPressure);
     computePressureGradient(p, f.support, model, f.positionCorrection);
     schemes.surfacePressureGradient->apply(p, f.support, model, f.positionCorrection);
+    if (schemes.freeSurfacePressure)
+        schemes.freeSurfacePressure->completeGradient(p, f.support, model, f.surfaceValue,
+                                                      f.surfaceNormal, f.positionCorrection);
     p.pressure.swap(f.savedPressure);
     p.freeSurface = flags;
 }
@@ -175,11 +180,20 @@ void solvePressure(SolverFields& f, const SphModel& model, const SphSchemes& sch
 
     {
         ScopedTimer timer(f.times.assembly);
-        schemes.pressureSource->compute(p, f.support, model, dt, f.source);
+        SurfaceCondition surface;
         if (schemes.freeSurfacePressure)
-            schemes.freeSurfacePressure->compute(p, f.support, model, f.surfaceValue);
+        {
+            schemes.freeSurfacePressure->compute(p, f.support, model, f.surfaceValue,
+                                                 f.surfaceNormal);
+            if (schemes.freeSurfacePressure->ghost())
+                surface.ghostDistance = &f.surfaceValue;
+            else
+                surface.value = &f.surfaceValue;
+        }
+        schemes.pressureSource->compute(p, f.support, model, dt, f.source,
+                                        surface.ghostDistance != nullptr);
         f.poisson.assemble(p, f.support, {model.kernel, model.mass, model.eta2()}, f.source,
-                           schemes.freeSurfacePressure ? &f.surfaceValue : nullptr);
+                           surface);
     }
     report.unknowns = f.poisson.unknowns();
     report.pinnedUnknowns = f.poisson.pinnedUnknowns();
@@ -206,6 +220,9 @@ void correct(SolverFields& f, const SphModel& model, const SphSchemes& schemes, 
     ParticleSet& p = f.particles;
     computePressureGradient(p, f.support, model, f.acceleration);
     schemes.surfacePressureGradient->apply(p, f.support, model, f.acceleration);
+    if (schemes.freeSurfacePressure)
+        schemes.freeSurfacePressure->completeGradient(p, f.support, model, f.surfaceValue,
+                                                      f.surfaceNormal, f.acceleration);
     const std::size_t n = p.size();
     const bool correctPositions = f.positionCorrection.size() == n;
     MomentumTerms* terms = f.momentumTerms.get();

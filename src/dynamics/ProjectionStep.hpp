@@ -52,9 +52,10 @@ struct SolverFields
     std::vector<scalar> source;             // the Poisson equation's source, per particle
     std::vector<Vector> positionCorrection; // dr / dt^2 of the density correction (if any)
     std::vector<scalar> savedPressure;      // the velocity projection's, during the correction
-    std::vector<scalar> surfaceValue;       // Dirichlet values (freeSurfacePressure)
-    std::vector<scalar> nut;                // eddy viscosity (a turbulence model on)
-    NeighbourList neighbours;               // with a skin: valid at r_t, r* and the corrected r
+    std::vector<scalar> surfaceValue;  // Dirichlet values or ghost distances (freeSurfacePressure)
+    std::vector<Vector> surfaceNormal; // the ghosts' normals (freeSurfacePressure ghostFluid)
+    std::vector<scalar> nut;           // eddy viscosity (a turbulence model on)
+    NeighbourList neighbours;          // with a skin: valid at r_t, r* and the corrected r
     // The pairs of `neighbours` inside the kernel's support at r*, for the
     // sweeps from the density summation to the pressure gradient, which all
     // run at r* (solvePressure builds it).

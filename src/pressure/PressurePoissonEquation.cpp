@@ -15,16 +15,23 @@ namespace isph
 void PressurePoissonEquation::assemble(const ParticleSet& p, const NeighbourList& nl,
                                        const LaplacianCoefficients& laplacian,
                                        const std::vector<scalar>& sourceOf,
-                                       const std::vector<scalar>* surfaceValue)
+                                       const SurfaceCondition& surface)
 {
     const std::size_t n = p.size();
     const auto dummy = static_cast<std::uint8_t>(ParticleType::dummy);
+    const bool ghost = surface.ghostDistance != nullptr;
 
     unknownOf_.assign(n, -1);
     particleOf_.clear();
     for (std::size_t i = 0; i < n; ++i)
     {
-        if (p.type[i] != dummy && !p.freeSurface[i])
+        // With the ghost condition a free-surface particle with a ghost
+        // distance is an unknown if it has a row: a wall particle no fluid
+        // reaches has none (NeighbourList::build), and as an unknown it
+        // would break the matrix's symmetry; it stays at P = 0, as does a
+        // free-surface particle without a ghost distance (spray).
+        if (p.type[i] != dummy &&
+            (!p.freeSurface[i] || (ghost && (*surface.ghostDistance)[i] > 0 && nl.count(i) > 0)))
         {
             unknownOf_[i] = static_cast<std::int32_t>(particleOf_.size());
             particleOf_.push_back(i);
@@ -64,8 +71,8 @@ void PressurePoissonEquation::assemble(const ParticleSet& p, const NeighbourList
     x_.resize(static_cast<Eigen::Index>(m));
     std::vector<std::uint8_t> touchesSurface(m, 0);
     isolated_.assign(m, 0);
-    if (surfaceValue)
-        surfaceValue_ = *surfaceValue;
+    if (surface.value && !ghost)
+        surfaceValue_ = *surface.value;
     else
         surfaceValue_.clear();
     const bool dirichletValues = !surfaceValue_.empty();
@@ -77,10 +84,12 @@ void PressurePoissonEquation::assemble(const ParticleSet& p, const NeighbourList
         int diagonalPos = -1;
         scalar diagonal = 0;
         scalar dirichlet = 0; // sum over free-surface neighbours of c_ab P_b
+        const bool ghostRow = ghost && (*surface.ghostDistance)[a] > 0;
+        Vector present = Vector::Zero(); // ghostRow: sum_b c_ab r_ab
         for (const std::int32_t* it = nl.begin(a); it != nl.end(a); ++it)
         {
             const auto b = static_cast<std::size_t>(*it);
-            if (p.type[b] == dummy)
+            if (p.type[b] == dummy && !ghostRow)
                 continue;
             const Vector rab = p.position[a] - p.position[b];
             const scalar r2 = rab.squaredNorm();
@@ -90,6 +99,12 @@ void PressurePoissonEquation::assemble(const ParticleSet& p, const NeighbourList
             const scalar rhoSum = p.density[a] + p.density[b];
             // One division a pair: the sweeps are bound by them.
             const scalar c = -8 * mass * kernel.dWdr(r) * r / (rhoSum * rhoSum * (r2 + eta2));
+            if (ghostRow)
+            {
+                present += c * rab;
+                if (p.type[b] == dummy)
+                    continue;
+            }
             diagonal += c;
             const std::int32_t col = unknownOf_[b];
             if (col < 0)
@@ -111,6 +126,13 @@ void PressurePoissonEquation::assemble(const ParticleSet& p, const NeighbourList
         {
             diagonalPos = pos;
             inner[pos++] = static_cast<int>(k);
+        }
+        if (ghostRow)
+        {
+            const scalar missing = present.norm() / (*surface.ghostDistance)[a];
+            diagonal += missing;
+            if (missing > 0)
+                touchesSurface[k] = 1;
         }
         // A particle coupled to nothing (all neighbours dummies) cannot hold a
         // pressure: pin it to P = 0 rather than leave a zero row.

@@ -31,6 +31,36 @@ struct LaplacianCoefficients
     scalar eta2; // regularisation of 1/r^2
 };
 
+// The free-surface condition (dynamics/FreeSurfacePressure names it).
+//  - ghostDistance null: the free-surface particles carry a Dirichlet value,
+//    `value` (0 when null).  It enters the right-hand side of the rows that
+//    see the particle, and distribute() gives it to the particle.
+//  - ghostDistance non-null: P = 0 lies at the distance d = ghostDistance[a]
+//    beyond each free-surface particle a, not at it (a ghost-fluid condition, as
+//    Gibou et al. 2002 put a Dirichlet value between grid nodes).  The
+//    free-surface particles are unknowns.  The support a particle misses in
+//    the air is filled, in thought, with particles whose P continues the
+//    particle's own linearly to 0 at d along the outward normal n:
+//    P_g = P_a (1 - n.(r_g - r_a) / d).  Their terms sum to
+//    P_a n.sum_g c_ag (r_g - r_a) / d, and on a full support
+//    sum_b c_ab (r_b - r_a) is about 0, so the missing sum is the present
+//    one's negative, D = sum_b c_ab r_ab over every neighbour the particle
+//    has, dummies included (the solid is not a gap); n is taken along D and
+//    the row gains the diagonal |D| / d.  (n from the pressure's gradient,
+//    max(0, n.D) / d, held the still tank worse: max |u| 5.8 % of sqrt(gH)
+//    by 2 s against 1.4 %; tests/studies/stillWaterTank's setup.)  Only a
+//    diagonal, so A stays symmetric; a particle with a full support gains
+//    little (a flag set by a gap in the interior costs little), a splash's
+//    lone particle gains much (it goes to P = 0), and on a hydrostatic
+//    lattice the top row's P is rho g d.  A free-surface particle with
+//    ghostDistance[a] = 0 keeps P = 0 at the particle (Dirichlet, as with
+//    the first form).
+struct SurfaceCondition
+{
+    const std::vector<scalar>* value = nullptr;
+    const std::vector<scalar>* ghostDistance = nullptr;
+};
+
 class PressurePoissonEquation
 {
 public:
@@ -39,12 +69,10 @@ public:
     // from cell-sorted particles).  The initial guess is the particles'
     // current pressure (the previous step's solution).  sourceOf[a] is s_a
     // of particle a (read for the unknowns only).
-    // surfaceValue (optional): the Dirichlet value of each free-surface
-    // particle (0 when null); it enters the right-hand side of the rows that
-    // see the particle, and distribute() gives it to the particle.
+    // surface: how the free-surface particles enter (SurfaceCondition).
     void assemble(const ParticleSet& particles, const NeighbourList& neighbours,
                   const LaplacianCoefficients& laplacian, const std::vector<scalar>& sourceOf,
-                  const std::vector<scalar>* surfaceValue = nullptr);
+                  const SurfaceCondition& surface = {});
 
     // A second right-hand side on the same matrix (the same particles and
     // free surface): b from sourceOf, rows pinned or isolated in assemble()
@@ -52,6 +80,8 @@ public:
     void setSource(const std::vector<scalar>& sourceOf);
 
     std::size_t unknowns() const { return particleOf_.size(); }
+    // The particle of unknown k.
+    std::size_t particleOf(std::size_t k) const { return particleOf_[k]; }
     const SparseMatrix& matrix() const { return A_; }
     const ScalarField& source() const { return b_; }
     ScalarField& solution() { return x_; }

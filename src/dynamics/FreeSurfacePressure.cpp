@@ -161,8 +161,8 @@ private:
 class GhostFluid final : public FreeSurfacePressure
 {
 public:
-    GhostFluid(scalar distance, scalar minDensityRatio)
-        : distance_(distance), minDensityRatio_(minDensityRatio)
+    GhostFluid(scalar distance, scalar minDensityRatio, bool surfaceSource)
+        : distance_(distance), minDensityRatio_(minDensityRatio), surfaceSource_(surfaceSource)
     {
     }
 
@@ -215,6 +215,17 @@ public:
         return true;
     }
 
+    void adjustSource(const ParticleSet& p, std::vector<scalar>& source) const override
+    {
+        if (surfaceSource_)
+            return;
+        const std::size_t n = p.size();
+#pragma omp parallel for schedule(static)
+        for (std::size_t a = 0; a < n; ++a)
+            if (p.freeSurface[a])
+                source[a] = 0;
+    }
+
     // The ghosts continue P linearly from P_a to 0 at d_a along n:
     // P_g - P_a = -(P_a / d_a) n.(r_g - r_a).  Their part of
     // sum_g V_g (P_g - P_a) grad W_ag is -(P_a / d_a) K_g n with
@@ -245,6 +256,7 @@ public:
 private:
     scalar distance_;        // units of dx
     scalar minDensityRatio_; // below it a free-surface particle is spray
+    bool surfaceSource_;     // false: the free-surface particles' source is 0
 };
 } // namespace
 
@@ -271,7 +283,9 @@ std::unique_ptr<FreeSurfacePressure> FreeSurfacePressure::New(const Dictionary& 
               const scalar minDensity = c.get<double>("minDensityRatio", 0.7);
               c.require(minDensity >= 0 && minDensity < 1, "minDensityRatio", "a value in [0, 1)",
                         minDensity);
-              return std::make_unique<GhostFluid>(distance, minDensity);
+              const bool surfaceSource =
+                  c.getWord("surfaceSource", {"full", "none"}, "full") == "full";
+              return std::make_unique<GhostFluid>(distance, minDensity, surfaceSource);
           }}});
     return table.New(sphSchemes, summary);
 }

@@ -12,7 +12,8 @@
 //       flags.  The normal counts particles, not volumes: weighted by
 //       m/rho_b the sparse top row outweighs the rows below a second-row
 //       particle and n points down.
-//   freeSurfacePressure { type ghostFluid; distance 0.5; minDensityRatio 0.7; }
+//   freeSurfacePressure { type ghostFluid; distance 0.5; minDensityRatio 0.7;
+//                         surfaceSource full; }
 //       P = 0 at the distance d_a beyond each particle near the surface,
 //       not at the particle: the free-surface particles are unknowns of the
 //       equation, and each fluid particle that is flagged or has a flagged
@@ -26,11 +27,16 @@
 //       guard after 871 steps with 0.5, after 498 with none).  Nothing is assumed about the
 //       acceleration: the particle's P is what its own equation gives with its source
 //       (dynamics/PressureSource.hpp, surfaceUnknowns), and its gradient
-//       is completed by the same ghosts (completeGradient).  Measured
-//       (docs/stillWaterTank.md, docs/pressure.md): it holds the still
-//       tank's pressure level (side-wall force within 0.1 %) but moves the
-//       tank more than zero does, and the impact is four times as noisy;
-//       no preset uses it.
+//       is completed by the same ghosts (completeGradient).
+//       surfaceSource none: the free-surface particles' source is 0, their
+//       P only what their neighbours and the ghosts give.
+//       Measured (docs/stillWaterTank.md, docs/pressure.md; no preset uses
+//       it): it holds the still tank's pressure level (side-wall force
+//       0.9993 of rho g H^2 / 2, zero: 0.957) but moves the tank more
+//       (max |u| 1.41 % of sqrt(gH) to 2 s, zero: 1.05 %), and the impact's
+//       noise is 3-12 times impactPressure's.  With surfaceSource none the
+//       impact's plateau (0.140 / 0.087 / 0.095 at P1 / P3 / P4) and noise
+//       are about impactPressure's, but the still tank reaches 9.5 %.
 // Why: the water's surface lies about dx/2 beyond the centres of the
 // particles that carry the Dirichlet condition, so P = 0 there puts the whole
 // pressure field rho g dx/2 low, and whenever a particle joins or leaves the
@@ -68,6 +74,10 @@ public:
     // P = 0, the free-surface particles being unknowns (SurfaceCondition);
     // false: Dirichlet values.
     virtual bool ghost() const { return false; }
+
+    // ghost(): the source of the free-surface particles as the model wants
+    // it (before the assembly); others: nothing.
+    virtual void adjustSource(const ParticleSet&, std::vector<scalar>& /*source*/) const {}
 
     // ghost(): replaces grad(P)/rho of the free-surface fluid particles
     // (surfacePressureGradient's, on entry) by the difference form over the

@@ -192,6 +192,8 @@ void solvePressure(SolverFields& f, const SphModel& model, const SphSchemes& sch
         }
         schemes.pressureSource->compute(p, f.support, model, dt, f.source,
                                         surface.ghostDistance != nullptr);
+        if (surface.ghostDistance)
+            schemes.freeSurfacePressure->adjustSource(p, f.source);
         f.poisson.assemble(p, f.support, {model.kernel, model.mass, model.eta2()}, f.source,
                            surface);
     }

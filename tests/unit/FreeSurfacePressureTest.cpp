@@ -240,3 +240,29 @@ TEST(FreeSurfacePressure, GhostFluidGradientPullsALowSurfaceParticleBack)
     correctSurfacePressureGradient(b.p, b.nl, b.m, corrected);
     EXPECT_LT(corrected[probe][1], -9.81 - 0.01) << "the corrected form pushes it up";
 }
+
+// surfaceSource none zeroes the free-surface particles' source and leaves
+// the others'; the default (full) leaves every source as the pressure
+// source computed it.
+TEST(FreeSurfacePressure, GhostFluidSurfaceSourceNoneZeroesOnlyTheSurfaceParticles)
+{
+    ISPH_TWO_DIMENSIONAL_SCENE("a plane lattice of particles");
+    HydrostaticBlock b;
+    const auto none = FreeSurfacePressure::New(
+        Dictionary::readString("FoamFile { object sphSchemes; }\n"
+                               "freeSurfacePressure { type ghostFluid; surfaceSource none; }",
+                               "system/sphSchemes"));
+    const std::vector<scalar> given(b.p.size(), 1.0);
+    std::vector<scalar> source = given;
+    none->adjustSource(b.p, source);
+    int surface = 0;
+    for (std::size_t a = 0; a < b.p.size(); ++a)
+    {
+        EXPECT_EQ(source[a], b.p.freeSurface[a] ? 0.0 : 1.0);
+        surface += b.p.freeSurface[a];
+    }
+    EXPECT_GT(surface, 30);
+    source = given;
+    b.ghostFluid()->adjustSource(b.p, source);
+    EXPECT_EQ(source, given);
+}

@@ -21,9 +21,9 @@ class DensityAndVelocitySource final : public PressureSource
 {
 public:
     DensityAndVelocitySource(scalar densityWeight, bool divergence, bool compressionOnly,
-                             const FreeSurfaceDetector& surface)
+                             const FreeSurfaceDetector& surface, bool errorCompensating = false)
         : weight_(densityWeight), divergence_(divergence), compressionOnly_(compressionOnly),
-          holdSparseInterior_(surface.keepsSparseInterior()),
+          errorCompensating_(errorCompensating), holdSparseInterior_(surface.keepsSparseInterior()),
           floorError_(surface.densityRatio() - 1)
     {
     }
@@ -71,8 +71,19 @@ public:
                 densityError = 0;
             if (holdSparseInterior_)
                 densityError = std::max(densityError, floorError_ * model.rho0);
-            source[a] = weight_ * densityError * sourceScale -
-                        (divergence_ ? divergence / (p.density[a] * dt) : 0);
+            if (errorCompensating_)
+            {
+                // Khayyer & Gotoh 2011: each term weighted by the other's
+                // size, |dt div u*| on the density error and 1 + |error| on
+                // the divergence, so that the density is corrected only
+                // while the flow compresses or stretches it.
+                const scalar rate = divergence / p.density[a] * dt; // dt div u*
+                source[a] = std::abs(rate) * densityError * sourceScale -
+                            (1 + std::abs(densityError) / model.rho0) * rate / (dt * dt);
+            }
+            else
+                source[a] = weight_ * densityError * sourceScale -
+                            (divergence_ ? divergence / (p.density[a] * dt) : 0);
         }
     }
 
@@ -80,6 +91,7 @@ private:
     scalar weight_;
     bool divergence_;
     bool compressionOnly_;
+    bool errorCompensating_;
     bool holdSparseInterior_;
     scalar floorError_; // beta - 1
 };
@@ -110,6 +122,12 @@ const SourceTable& sourceTable()
           [](const ModelCoefficients& c, const SphModel&,
              const FreeSurfaceDetector& s) -> std::unique_ptr<PressureSource>
           { return std::make_unique<DensityAndVelocitySource>(0, true, false, s); }},
+         {"errorCompensating",
+          [](const ModelCoefficients& c, const SphModel&,
+             const FreeSurfaceDetector& s) -> std::unique_ptr<PressureSource> {
+              return std::make_unique<DensityAndVelocitySource>(0, true, readCompressionOnly(c), s,
+                                                                true);
+          }},
          {"mixed",
           [](const ModelCoefficients& c, const SphModel&,
              const FreeSurfaceDetector& s) -> std::unique_ptr<PressureSource>

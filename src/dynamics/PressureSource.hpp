@@ -17,6 +17,14 @@
 //     the velocity divergence keeps the field smooth and the small density
 //     term keeps the density from drifting (its 1/dt^2 alone grows stiffer
 //     as dt shrinks).
+//   errorCompensating { nearSurface full; }
+//       s_a = |dt div(u*)_a| (rho*_a - rho0) / (rho0 dt^2)
+//             - (1 + |rho*_a - rho0| / rho0) div(u*)_a / dt
+//     the error-compensating source of Khayyer & Gotoh (2011): mixed with a
+//     weight that follows the flow, so that the density is corrected while
+//     the flow compresses or stretches it and not in still water.  Measured
+//     (docs/pressure.md, docs/stillWaterTank.md): the impact's noise 2.4
+//     times impactPressure's at P1, the still tank 1.17 % to 2 s.
 // nearSurface compressionOnly: a particle with a free-surface (Dirichlet)
 // neighbour lets only rho* > rho0 into the density term.  Its kernel is
 // truncated, so a density deficit there (about 1% for the second row with

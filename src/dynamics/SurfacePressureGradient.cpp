@@ -14,7 +14,8 @@ namespace isph
 {
 
 void correctSurfacePressureGradient(const ParticleSet& p, const NeighbourList& nl,
-                                    const SphModel& model, std::vector<Vector>& grad)
+                                    const SphModel& model, std::vector<Vector>& grad,
+                                    bool everywhere)
 {
     using Matrix = Eigen::Matrix<scalar, dim, dim>;
     const std::size_t n = p.size();
@@ -25,7 +26,7 @@ void correctSurfacePressureGradient(const ParticleSet& p, const NeighbourList& n
 #pragma omp parallel for schedule(static)
     for (std::size_t a = 0; a < n; ++a)
     {
-        if (!isFluid(p.type[a]) || !p.freeSurface[a])
+        if (!isFluid(p.type[a]) || !(p.freeSurface[a] || everywhere))
             continue;
         Vector sum = Vector::Zero();
         Matrix B = Matrix::Zero(); // sum_b V_b grad W_ab (r_b - r_a)^T
@@ -68,11 +69,15 @@ public:
 class CorrectedSurfaceGradient final : public SurfacePressureGradient
 {
 public:
+    explicit CorrectedSurfaceGradient(bool everywhere) : everywhere_(everywhere) {}
     void apply(const ParticleSet& p, const NeighbourList& nl, const SphModel& model,
                std::vector<Vector>& gradPOverRho) const override
     {
-        correctSurfacePressureGradient(p, nl, model, gradPOverRho);
+        correctSurfacePressureGradient(p, nl, model, gradPOverRho, everywhere_);
     }
+
+private:
+    bool everywhere_;
 };
 } // namespace
 
@@ -84,8 +89,11 @@ std::unique_ptr<SurfacePressureGradient> SurfacePressureGradient::New(const Dict
         {{"symmetric",
           [](const ModelCoefficients&) -> std::unique_ptr<SurfacePressureGradient>
           { return std::make_unique<SymmetricSurfaceGradient>(); }},
-         {"corrected", [](const ModelCoefficients&) -> std::unique_ptr<SurfacePressureGradient> {
-              return std::make_unique<CorrectedSurfaceGradient>();
+         {"corrected",
+          [](const ModelCoefficients& c) -> std::unique_ptr<SurfacePressureGradient>
+          {
+              return std::make_unique<CorrectedSurfaceGradient>(
+                  c.getWord("particles", {"surface", "all"}, "surface") == "all");
           }}});
     return table.New(sphSchemes, summary);
 }

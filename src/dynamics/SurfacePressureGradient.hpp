@@ -2,8 +2,16 @@
 // The surfacePressureGradient family of system/sphSchemes:
 //   surfacePressureGradient { type symmetric; }   the reference paper's
 //     symmetric form on every particle (PressureGradient);
-//   surfacePressureGradient { type corrected; }   the form below on the
-//     free-surface particles.
+//   surfacePressureGradient { type corrected; particles surface; }   the
+//     form below on the free-surface particles (particles all: on every
+//     fluid particle, the gradient correction everywhere that issue #23
+//     lists; the difference form then has no P_a + P_b repulsion anywhere).
+//     Measured: it holds the still tank (docs/stillWaterTank.md: RMS speed
+//     0.09 % of sqrt(gH), the rows sliding at most 0.4 mm by 2 s against
+//     9 mm, the largest speed 0.57 % at t = 0.01 s, the start), but the
+//     impact's noise is 8 times impactPressure's at P1 (docs/pressure.md):
+//     in a violent flow the particles lose their order without the
+//     repulsion.
 //
 // grad(P)/rho for the free-surface (Dirichlet, P = 0) fluid particles with the
 // kernel-gradient-corrected difference form
@@ -48,8 +56,10 @@ struct SphModel;
 // Overwrites gradPOverRho[a] of the fluid particles flagged freeSurface; the
 // other entries are left as they are.  A particle whose support is too sparse
 // for L_a (a lone splash) keeps the uncorrected difference form.
+// everywhere: every fluid particle, not only the flagged ones.
 void correctSurfacePressureGradient(const ParticleSet& particles, const NeighbourList& neighbours,
-                                    const SphModel& model, std::vector<Vector>& gradPOverRho);
+                                    const SphModel& model, std::vector<Vector>& gradPOverRho,
+                                    bool everywhere = false);
 
 class SurfacePressureGradient
 {

@@ -187,7 +187,7 @@ TEST(SphSchemes, PresetsSelectWhatTheySay)
     const SphSchemes still = preset("stillWater");
     EXPECT_EQ(summaryOf(still, "pressureSource"),
               "mixed (densityWeight 0.05, nearSurface compressionOnly)");
-    EXPECT_EQ(summaryOf(still, "surfacePressureGradient"), "corrected");
+    EXPECT_EQ(summaryOf(still, "surfacePressureGradient"), "corrected (particles surface)");
     EXPECT_EQ(summaryOf(still, "freeSurface"),
               "densityThreshold (densityRatio 0.98, walls density)");
     const KernelModel k =

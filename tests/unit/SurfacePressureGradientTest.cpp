@@ -12,6 +12,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+
 using namespace isph;
 
 namespace
@@ -130,4 +133,52 @@ TEST(SurfacePressureGradient, DryWallAboveTheWaterIsNoPressureSample)
     std::vector<Vector> wetted(p.size(), Vector::Zero());
     correctSurfacePressureGradient(p, nl, model, wetted);
     EXPECT_GT((wetted[corner] - grad[corner]).norm(), 0.01 * g);
+}
+
+// particles all: the corrected form on every fluid particle; on a jittered
+// lattice it returns a linear pressure's gradient exactly in the interior
+// too, where the symmetric form is off by the jitter.
+TEST(SurfacePressureGradient, CorrectedEverywhereIsExactForALinearPressureOnJitteredParticles)
+{
+    ISPH_TWO_DIMENSIONAL_SCENE("a plane lattice of particles");
+    const scalar dx = 0.02;
+    SphModel model = isph::test::latticeModel(dx);
+    ParticleSet p;
+    p.spacing = dx;
+    label id = 0;
+    for (int i = 0; i < 16; ++i)
+        for (int j = 0; j < 16; ++j)
+        {
+            Vector r = Vector::Zero();
+            // A fixed jitter of up to 0.15 dx (no random generator: the
+            // same particles on every machine).
+            r[0] = (i + 0.5 + 0.15 * std::sin(1.7 * i + 2.3 * j)) * dx;
+            r[1] = (j + 0.5 + 0.15 * std::cos(2.9 * i - 1.1 * j)) * dx;
+            p.add(r, ParticleType::fluid, id++, Vector::Zero(), 0, model.rho0);
+        }
+    NeighbourList nl;
+    nl.build(p, model.kernel.radius());
+    computeSummationDensity(p, nl, model);
+    Vector slope = Vector::Zero();
+    slope[0] = 300;
+    slope[1] = -9810;
+    for (std::size_t a = 0; a < p.size(); ++a)
+        p.pressure[a] = 5000 + slope.dot(p.position[a]);
+    std::vector<Vector> symmetric;
+    computePressureGradient(p, nl, model, symmetric);
+    std::vector<Vector> everywhere = symmetric;
+    correctSurfacePressureGradient(p, nl, model, everywhere, true);
+    int checked = 0;
+    scalar symmetricError = 0;
+    for (std::size_t a = 0; a < p.size(); ++a)
+    {
+        const Vector& r = p.position[a];
+        if (r[0] < 4 * dx || r[0] > 12 * dx || r[1] < 4 * dx || r[1] > 12 * dx)
+            continue; // a full support
+        EXPECT_NEAR((everywhere[a] - slope / model.rho0).norm(), 0, 1e-9 * slope.norm());
+        symmetricError = std::max(symmetricError, (symmetric[a] - slope / model.rho0).norm());
+        ++checked;
+    }
+    EXPECT_GT(checked, 40);
+    EXPECT_GT(symmetricError, 0.01 * slope.norm() / model.rho0); // the jitter shows there
 }

@@ -14,8 +14,9 @@
 // suite runs the tank at dx = 0.05 m (H/dx = 10) to t = 0.3 s: the start
 // force within 1 %, max |u| within 2 % of sqrt(g H) (twice the target at
 // half the tutorial's resolution, as the dam break's fast variant has its
-// looser bounds; measured 1.11 %), L2 within 10 % (measured 8.1 %: the
-// P = 0 rows dx/2 below the surface weigh more at H/dx = 10).
+// looser bounds; measured 0.69 %), L2 within 10 % (measured 0.52 %; 8.1 %
+// before the tutorial's surface offset, when P = 0 on the rows dx/2 below
+// the surface weighed more at H/dx = 10).
 #include "CaseRunner.hpp"
 
 #include "case/TimeDirectories.hpp"

@@ -2,6 +2,7 @@
 
 #include "dictionary/ModelTable.hpp"
 #include "dynamics/SphModel.hpp"
+#include "dynamics/SurfacePressureGradient.hpp"
 #include "neighbourhood/NeighbourList.hpp"
 #include "particles/ParticleSet.hpp"
 
@@ -67,38 +68,6 @@ scalar heightAbove(const ParticleSet& p, const NeighbourList& nl, const SphModel
 }
 
 using Matrix = Eigen::Matrix<scalar, dim, dim>;
-
-// The difference form of grad P at a over its neighbours, and the moment
-// K = sum_b V_b grad W_ab (r_b - r_a)^T of those neighbours.  Dry walls at
-// P <= 0 are left out (as in the corrected form of SurfacePressureGradient:
-// no sample of the water's pressure).
-struct DifferenceSums
-{
-    Vector sum = Vector::Zero();
-    Matrix K = Matrix::Zero();
-};
-
-DifferenceSums differenceSums(const ParticleSet& p, const NeighbourList& nl, const SphModel& model,
-                              std::size_t a)
-{
-    const scalar r2max = model.kernel.radius() * model.kernel.radius();
-    DifferenceSums s;
-    for (const std::int32_t* it = nl.begin(a); it != nl.end(a); ++it)
-    {
-        const auto b = static_cast<std::size_t>(*it);
-        if (!isFluid(p.type[b]) && p.freeSurface[b] && p.pressure[b] <= 0)
-            continue;
-        const Vector rab = p.position[a] - p.position[b];
-        const scalar r2 = rab.squaredNorm();
-        if (r2 >= r2max || r2 == 0)
-            continue;
-        const Vector Vb_gradW =
-            (model.mass / p.density[b] * model.kernel.gradientFactor(std::sqrt(r2))) * rab;
-        s.sum += (p.pressure[b] - p.pressure[a]) * Vb_gradW;
-        s.K -= Vb_gradW * rab.transpose();
-    }
-    return s;
-}
 
 // The surface's normal at a free-surface particle for the ghost fluid: the
 // surface is the isobar P = 0, so its normal is -grad P / |grad P|, and the

@@ -13,13 +13,33 @@
 namespace isph
 {
 
+DifferenceSums differenceSums(const ParticleSet& p, const NeighbourList& nl, const SphModel& model,
+                              std::size_t a)
+{
+    const scalar r2max = model.kernel.radius() * model.kernel.radius();
+    DifferenceSums s;
+    for (const std::int32_t* it = nl.begin(a); it != nl.end(a); ++it)
+    {
+        const auto b = static_cast<std::size_t>(*it);
+        if (!isFluid(p.type[b]) && p.freeSurface[b] && p.pressure[b] <= 0)
+            continue; // a dry wall: no sample of the water's pressure
+        const Vector rab = p.position[a] - p.position[b];
+        const scalar r2 = rab.squaredNorm();
+        if (r2 >= r2max || r2 == 0)
+            continue; // outside the support (the list holds a skin)
+        const scalar r = std::sqrt(r2);
+        const Vector Vb_gradW = (model.mass / p.density[b] * model.kernel.gradientFactor(r)) * rab;
+        s.sum += (p.pressure[b] - p.pressure[a]) * Vb_gradW;
+        s.K -= Vb_gradW * rab.transpose();
+    }
+    return s;
+}
+
 void correctSurfacePressureGradient(const ParticleSet& p, const NeighbourList& nl,
                                     const SphModel& model, std::vector<Vector>& grad,
                                     bool everywhere)
 {
-    using Matrix = Eigen::Matrix<scalar, dim, dim>;
     const std::size_t n = p.size();
-    const scalar r2max = model.kernel.radius() * model.kernel.radius();
     // L_a is the identity for a full support; a determinant this small means
     // too few neighbours to fit a gradient (a detached droplet).
     const scalar minDeterminant = 0.05;
@@ -28,26 +48,11 @@ void correctSurfacePressureGradient(const ParticleSet& p, const NeighbourList& n
     {
         if (!isFluid(p.type[a]) || !(p.freeSurface[a] || everywhere))
             continue;
-        Vector sum = Vector::Zero();
-        Matrix B = Matrix::Zero(); // sum_b V_b grad W_ab (r_b - r_a)^T
-        for (const std::int32_t* it = nl.begin(a); it != nl.end(a); ++it)
-        {
-            const auto b = static_cast<std::size_t>(*it);
-            if (!isFluid(p.type[b]) && p.freeSurface[b] && p.pressure[b] <= 0)
-                continue; // a dry wall: no sample of the water's pressure
-            const Vector rab = p.position[a] - p.position[b];
-            const scalar r2 = rab.squaredNorm();
-            if (r2 >= r2max || r2 == 0)
-                continue; // outside the support (the list holds a skin)
-            const scalar r = std::sqrt(r2);
-            const Vector Vb_gradW =
-                (model.mass / p.density[b] * model.kernel.gradientFactor(r)) * rab;
-            sum += (p.pressure[b] - p.pressure[a]) * Vb_gradW;
-            B -= Vb_gradW * rab.transpose();
-        }
-        const scalar det = B.determinant();
+        const DifferenceSums s = differenceSums(p, nl, model, a);
+        Vector sum = s.sum;
+        const scalar det = s.K.determinant();
         if (std::abs(det) > minDeterminant)
-            sum = B.inverse() * sum;
+            sum = s.K.inverse() * sum;
         // Divide by rho0, not by the summation density: on the surface rho*
         // is low only because the support is cut (0.76 rho0 for the top row),
         // and dividing by it would push the surface layer up at 1.3 g.

@@ -56,6 +56,18 @@ struct SphModel;
 // Overwrites gradPOverRho[a] of the fluid particles flagged freeSurface; the
 // other entries are left as they are.  A particle whose support is too sparse
 // for L_a (a lone splash) keeps the uncorrected difference form.
+// The sums of the difference form at a over its neighbours within the
+// support: sum = sum_b V_b (P_b - P_a) grad W_ab and the moment
+// K = sum_b V_b grad W_ab (r_b - r_a)^T (K^-1 sum is the corrected gradient),
+// dry walls at P <= 0 left out (no sample of the water's pressure).
+struct DifferenceSums
+{
+    Vector sum = Vector::Zero();
+    Eigen::Matrix<scalar, dim, dim> K = Eigen::Matrix<scalar, dim, dim>::Zero();
+};
+DifferenceSums differenceSums(const ParticleSet& particles, const NeighbourList& neighbours,
+                              const SphModel& model, std::size_t a);
+
 // everywhere: every fluid particle, not only the flagged ones.
 void correctSurfacePressureGradient(const ParticleSet& particles, const NeighbourList& neighbours,
                                     const SphModel& model, std::vector<Vector>& gradPOverRho,

@@ -5,6 +5,7 @@
 #include <ctime>
 #include <iomanip>
 #include <ostream>
+#include <string>
 
 namespace isph
 {
@@ -19,7 +20,12 @@ RunLog::RunLog(std::ostream& out, const RunControl& control, const SolverSetting
          << p.count(ParticleType::wall) << " wall, " << p.count(ParticleType::dummy)
          << " dummy; spacing " << s.model.spacing << "\n"
          << "Kernel " << s.kernel.name() << ", h = " << s.kernel.smoothingLengthRatio
-         << " dx = " << s.model.kernel.h() << ", support " << s.model.kernel.radius() << "\n"
+         << " dx = " << s.model.kernel.h() << ", support " << s.model.kernel.radius()
+         << (s.kernel.latticeNormalisedGradient
+                 ? ", gradient lattice-normalised (x " +
+                       std::to_string(s.model.kernel.gradientScale()) + ")"
+                 : std::string())
+         << "\n"
          << "Particle mass " << s.model.mass << ", rho0 " << s.model.rho0 << "\n";
     for (const auto& [family, selection] : s.schemes.summary)
         out_ << family << " " << selection << "\n";

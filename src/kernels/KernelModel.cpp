@@ -19,6 +19,8 @@ std::unique_ptr<KernelModel> kernelOf(SmoothingKernel::Type type, scalar default
     // over hundreds of pairs for no gain in accuracy.
     c.require(k->smoothingLengthRatio > 0.5 && k->smoothingLengthRatio < 4, "smoothingLengthRatio",
               "h/dx in (0.5, 4)", k->smoothingLengthRatio);
+    k->latticeNormalisedGradient =
+        c.getWord("gradient", {"plain", "latticeNormalised"}, "plain") == "latticeNormalised";
     return k;
 }
 

@@ -1,7 +1,10 @@
 #pragma once
 // The kernel family of system/sphSchemes:
-//   kernel { type cubicSpline; smoothingLengthRatio 1.3; }
-// h = smoothingLengthRatio dx.  The one place that reads the smoothing
+//   kernel { type cubicSpline; smoothingLengthRatio 1.3; gradient latticeNormalised; }
+// h = smoothingLengthRatio dx.  gradient: `plain` (the default, the
+// reference paper's) is W's derivative; `latticeNormalised` scales it so
+// that the start lattice differentiates a linear field exactly (see
+// SmoothingKernel::latticeNormalisedGradient).  The one place that reads the smoothing
 // length: the solver, particleSetup (dummy layers) and the utilities take it
 // from here.
 #include "kernels/SmoothingKernel.hpp"
@@ -15,11 +18,13 @@ struct KernelModel
 {
     SmoothingKernel::Type type = SmoothingKernel::Type::cubicSpline;
     scalar smoothingLengthRatio = 1.3; // h/dx
+    bool latticeNormalisedGradient = false;
 
     std::string name() const { return SmoothingKernel::name(type); }
     SmoothingKernel at(scalar spacing) const
     {
-        return SmoothingKernel(type, smoothingLengthRatio * spacing);
+        const SmoothingKernel kernel(type, smoothingLengthRatio * spacing);
+        return latticeNormalisedGradient ? kernel.latticeNormalisedGradient(spacing) : kernel;
     }
 };
 

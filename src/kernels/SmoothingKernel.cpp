@@ -21,12 +21,43 @@ scalar normalisation(SmoothingKernel::Type type, scalar h)
 } // namespace
 
 SmoothingKernel::SmoothingKernel(Type type, scalar h)
-    : type_(type), h_(h), invH_(1 / h), sigma_(normalisation(type, h))
+    : type_(type), h_(h), invH_(1 / h), sigma_(normalisation(type, h)), sigmaGrad_(sigma_)
 {
     if (!(h > 0))
     {
         throw FatalError("smoothing length must be positive, got " + std::to_string(h));
     }
+}
+
+SmoothingKernel SmoothingKernel::latticeNormalisedGradient(scalar spacing) const
+{
+    // The lattice sums over the points within reach of the origin, by
+    // symmetry one diagonal entry of the moment matrix: sum_b x_b^2 F(r_b)
+    // against sum_b W(r_b) (the volume 1 / sum W of each point).
+    const int reach = static_cast<int>(std::ceil(radius() / spacing)) + 1;
+    const int width = 2 * reach + 1;
+    int total = 1;
+    for (int d = 0; d < dim; ++d)
+        total *= width;
+    scalar sumW = 0, moment = 0;
+    for (int k = 0; k < total; ++k)
+    {
+        int code = k;
+        Vector r;
+        for (int d = 0; d < dim; ++d)
+        {
+            r[d] = spacing * ((code % width) - reach);
+            code /= width;
+        }
+        const scalar distance = r.norm();
+        sumW += W(distance);
+        if (distance > 0)
+            moment -= r[0] * r[0] * dWdr(distance) / distance;
+    }
+    SmoothingKernel scaled = *this;
+    scaled.gradientScale_ = gradientScale_ * sumW / moment;
+    scaled.sigmaGrad_ = sigma_ * scaled.gradientScale_;
+    return scaled;
 }
 
 SmoothingKernel::Type SmoothingKernel::typeFromName(const std::string& name)

@@ -22,6 +22,24 @@ public:
 
     SmoothingKernel(Type type, scalar h);
 
+    // This kernel with its derivative scaled so that on the regular lattice
+    // of spacing dx, each particle standing for the volume 1 / sum_b W_ab
+    // (latticeParticleMass's), the gradient of a linear field is exact:
+    // -sum_b V_b (r_a - r_b) (x) grad W_ab = I.  Unscaled it is I times a
+    // factor of the kernel, h/dx and the dimension: 1.0106 for the cubic
+    // spline at h/dx = 1.3 in 2D, 0.9962 in 3D (tests/unit/KernelTest.cpp).
+    // The Laplacian carries the same factor, so the particles move nearly
+    // alike either way (not scaled: the dummies' hydrostatic extrapolation,
+    // the detector's thresholds on div r), but the pressure that moves them
+    // is 1 / factor of the field: on the lattice, still water's pressure
+    // comes out 1.05 % low in 2D and 0.38 % high in 3D, a 3D run 1.4 %
+    // above its 2D section.  W is unchanged: the derivative differs from
+    // W's by the factor.
+    SmoothingKernel latticeNormalisedGradient(scalar spacing) const;
+
+    // The factor the derivatives carry (1 unless latticeNormalisedGradient).
+    scalar gradientScale() const { return gradientScale_; }
+
     // "cubicSpline" | "wendlandC2"; FatalError otherwise (naming the allowed).
     static Type typeFromName(const std::string& name);
     static std::string name(Type type);
@@ -58,12 +76,12 @@ public:
         if (type_ == Type::cubicSpline)
         {
             const scalar s = branchFree::atLeast(2 - q, 0);
-            const scalar inner = sigma_ * invH_ * (-3 * q + 2.25 * q * q);
-            const scalar outer = -sigma_ * invH_ * 0.75 * s * s;
+            const scalar inner = sigmaGrad_ * invH_ * (-3 * q + 2.25 * q * q);
+            const scalar outer = -sigmaGrad_ * invH_ * 0.75 * s * s;
             return branchFree::selectBelow(q, 1, inner, outer);
         }
         const scalar s = branchFree::atLeast(1 - 0.5 * q, 0);
-        return -sigma_ * invH_ * 5 * q * s * s * s;
+        return -sigmaGrad_ * invH_ * 5 * q * s * s * s;
     }
 
     // dW/dr / r, so that grad_a W_ab = gradientFactor(r) r_ab.  Written in q
@@ -74,7 +92,7 @@ public:
     scalar gradientFactor(scalar r) const
     {
         const scalar q = r * invH_;
-        const scalar c = sigma_ * invH_ * invH_;
+        const scalar c = sigmaGrad_ * invH_ * invH_;
         if (type_ == Type::cubicSpline)
         {
             const scalar s = branchFree::atLeast(2 - q, 0);
@@ -99,6 +117,8 @@ private:
     scalar h_;
     scalar invH_;
     scalar sigma_; // dimension-dependent normalisation
+    scalar gradientScale_ = 1;
+    scalar sigmaGrad_; // sigma_ gradientScale_, the derivatives' factor
 };
 
 } // namespace isph

@@ -161,3 +161,49 @@ TEST(Kernel, GradientFactorIsTheDerivativeOverR)
         EXPECT_EQ(k.gradientFactor(k.radius() * 1.01), 0.0);
     }
 }
+
+// kernel { gradient latticeNormalised; }: with each lattice point standing
+// for latticeParticleMass's volume 1 / sum W, the unscaled derivative's
+// moment matrix is I times a factor of the kernel, h/dx and dimension
+// (cubic spline h/dx = 1.3: 1.0106 in 2D, 0.9962 in 3D; Wendland C2
+// h/dx = 1.5: 0.9923 and 0.9975), which the normalised one divides out: it
+// differentiates a linear field exactly.  W is not touched.
+TEST(Kernel, LatticeNormalisedGradientIsExactOnTheLattice)
+{
+    const scalar dx = 0.02;
+    struct Case
+    {
+        SmoothingKernel::Type type;
+        scalar ratio, factor2D, factor3D;
+    };
+    for (const Case& k : {Case{SmoothingKernel::Type::cubicSpline, 1.3, 1.0106, 0.9962},
+                          Case{SmoothingKernel::Type::wendlandC2, 1.5, 0.9923, 0.9975}})
+    {
+        const SmoothingKernel plain(k.type, k.ratio * dx);
+        const SmoothingKernel normalised = plain.latticeNormalisedGradient(dx);
+        scalar sumW = 0;
+        forLattice(dx, plain.radius(), [&](const Vector& r) { sumW += plain.W(r.norm()); });
+        const auto moment = [&](const SmoothingKernel& W)
+        {
+            Eigen::Matrix<scalar, dim, dim> M = Eigen::Matrix<scalar, dim, dim>::Zero();
+            forLattice(dx, W.radius(),
+                       [&](const Vector& rb)
+                       {
+                           const Vector rab = -rb;
+                           M -= rab * W.gradW(rab, rab.norm()).transpose() / sumW;
+                       });
+            return M;
+        };
+        const auto I = Eigen::Matrix<scalar, dim, dim>::Identity();
+        const scalar factor = dim == 2 ? k.factor2D : k.factor3D;
+        EXPECT_NEAR((moment(plain) - factor * I).norm(), 0.0, 1e-4)
+            << SmoothingKernel::name(k.type);
+        EXPECT_NEAR((moment(normalised) - I).norm(), 0.0, 1e-12) << SmoothingKernel::name(k.type);
+        EXPECT_NEAR(normalised.gradientScale(), 1 / factor, 1e-4);
+        for (scalar r = 0; r < plain.radius(); r += 0.1 * dx)
+        {
+            EXPECT_EQ(normalised.W(r), plain.W(r));
+            EXPECT_NEAR(normalised.dWdr(r), plain.dWdr(r) / factor, 1e-4 * std::abs(plain.dWdr(r)));
+        }
+    }
+}

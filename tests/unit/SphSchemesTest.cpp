@@ -90,6 +90,21 @@ TEST(SphSchemes, EachModelReadsItsOwnCoefficients)
     const KernelModel k = readKernelModel(schemesFrom("kernel { type wendlandC2; }"));
     EXPECT_EQ(k.type, SmoothingKernel::Type::wendlandC2);
     EXPECT_DOUBLE_EQ(k.smoothingLengthRatio, 1.5); // Wendland C2's own default
+    EXPECT_FALSE(k.latticeNormalisedGradient);
+    const KernelModel n =
+        readKernelModel(schemesFrom("kernel { type cubicSpline; gradient latticeNormalised; }"));
+    EXPECT_TRUE(n.latticeNormalisedGradient);
+    EXPECT_NE(n.at(0.02).gradientScale(), 1.0);
+    EXPECT_EQ(readKernelModel(schemesFrom("")).at(0.02).gradientScale(), 1.0);
+}
+
+TEST(SphSchemes, AKernelGradientNotKnownNamesTheLineAndTheChoices)
+{
+    const std::string e = errorOf("\n\nkernel { type cubicSpline; gradient normalised; }\n");
+    EXPECT_NE(e.find("system/sphSchemes:4: keyword 'gradient': expected one of (plain "
+                     "latticeNormalised), found 'normalised'"),
+              std::string::npos)
+        << e;
 }
 
 TEST(SphSchemes, UnknownTypeNamesTheLineTheTypesAndTheNearest)

@@ -15,6 +15,9 @@
 #                                            |p_3D - p_2D| / (rho g a) over the run, the 3D
 #                                            probe interpolated at the 2D run's steps, <= BOUND
 # Each check prints the measured numbers and exits 1 when they miss.
+# SLAB_SCHEMES, when set, is appended to both runs' system/sphSchemes (a
+# variant measured the same way, e.g. SLAB_SCHEMES='kernel { type
+# cubicSpline; smoothingLengthRatio 1.3; gradient latticeNormalised; }').
 set -u
 mode=$1
 shift
@@ -35,6 +38,9 @@ run)
         cp -r "$src/tutorials/damBreak/system" "$src/tutorials/damBreak/constant" \
               "$src/tutorials/damBreak/validation" "$c/" || exit 1
         echo 'wallShear { type slip; }' >>"$c/system/sphSchemes"
+        if [ -n "${SLAB_SCHEMES:-}" ]; then
+            echo "$SLAB_SCHEMES" >>"$c/system/sphSchemes"
+        fi
         sed -i 's/^endTime .*/endTime         0.7;/' "$c/system/controlDict"
     done
     c3="$work/3d"

@@ -115,3 +115,21 @@ add_test(NAME study.runupLaw
                  --out "${CMAKE_CURRENT_BINARY_DIR}/report/runupLaw.md")
 set_tests_properties(study.runupLaw PROPERTIES LABELS study TIMEOUT 7200
                      ENVIRONMENT "OMP_NUM_THREADS=1;OMP_WAIT_POLICY=passive")
+
+# damBreakImpact3D at H/dx = 40 (issue #22: "H/dx = 40 in a study label"):
+# the tutorial with spacing 0.0075 (64 000 fluid particles, 319 000 in all),
+# on two threads, and issue #22's refined bound: the plateau error at most
+# 0.08 at P3 and P4 (tutorials/damBreakImpact3D/README.md quotes its run).
+# About 2 600 steps of 0.7 s: some 30 minutes.
+set(impact3d "${CMAKE_CURRENT_BINARY_DIR}/damBreakImpact3DRefined")
+add_test(NAME study.damBreakImpact3DRefined.run
+         COMMAND "${PROJECT_SOURCE_DIR}/tests/validation/damBreak.sh" runTutorialAt
+                 "${PROJECT_SOURCE_DIR}" "${ISPH_BIN_DIR}" "${impact3d}" damBreakImpact3D 0.0075)
+set_tests_properties(study.damBreakImpact3DRefined.run PROPERTIES LABELS study TIMEOUT 7200
+                     FIXTURES_SETUP damBreakImpact3DRefined ENVIRONMENT OMP_NUM_THREADS=2)
+add_test(NAME study.damBreakImpact3DRefined.plateau
+         COMMAND "${Python3_EXECUTABLE}"
+                 "${impact3d}/tutorials/damBreakImpact3D/validation/wallPressure.py"
+                 "${impact3d}/tutorials/damBreakImpact3D" --check plateau --plateau-bound 0.08)
+set_tests_properties(study.damBreakImpact3DRefined.plateau PROPERTIES LABELS study
+                     FIXTURES_REQUIRED damBreakImpact3DRefined)

@@ -10,6 +10,9 @@
 #   damBreak.sh runTutorial SOURCE_DIR BIN_DIR WORK_DIR TUTORIAL
 #       copies tutorials/TUTORIAL as it is (with RunFunctions, bashrc and the
 #       presets) to WORK_DIR and runs its Allrun with BIN_DIR's programs.
+#   damBreak.sh runTutorialAt SOURCE_DIR BIN_DIR WORK_DIR TUTORIAL SPACING
+#       the same with particleSetupDict's spacing set to SPACING (a refined
+#       copy: the geometry, sensors and times are in metres and seconds).
 #   damBreak.sh front CASE_DIR LO HI MEAN      |Z - Z_exp|, T <= 3, unshifted (reported) and with
 #                                              the measurement's best-fit delay: in [LO, HI], mean
 #                                              error after it <= MEAN
@@ -72,6 +75,24 @@ runTutorial)
     export PATH="$bin:$PATH"
     "$work/tutorials/$tutorial/Allrun" || fail "Allrun of $work/tutorials/$tutorial"
     echo "ran $work/tutorials/$tutorial"
+    ;;
+runTutorialAt)
+    src=$1 bin=$2 work=$3 tutorial=$4 spacing=$5
+    rm -rf "$work"
+    mkdir -p "$work/tutorials" "$work/etc" || exit 1
+    cp -r "$src/tutorials/$tutorial" "$work/tutorials/" || exit 1
+    cp "$src/etc/RunFunctions" "$src/etc/bashrc" "$work/etc/" || exit 1
+    cp -r "$src/etc/caseDicts" "$work/etc/" || exit 1
+    case="$work/tutorials/$tutorial"
+    (cd "$case" && ./Allclean >/dev/null)
+    sed -i "s/^spacing .*/spacing             $spacing;/" "$case/system/particleSetupDict"
+    grep -q "^spacing             $spacing;" "$case/system/particleSetupDict" ||
+        fail "no spacing line in $case/system/particleSetupDict"
+    export PATH="$bin:$PATH"
+    "$case/Allrun" || fail "Allrun of $case"
+    grep -A4 '^Particles' "$case/log.particleSetup"
+    grep 'time per step' "$case/log.isphFoam"
+    echo "ran $case at spacing $spacing"
     ;;
 front)
     # Both comparisons: without a time shift (reported; an instantaneous

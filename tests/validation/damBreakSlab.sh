@@ -11,6 +11,9 @@
 #   damBreakSlab.sh run   SOURCE_DIR BIN_DIR WORK_DIR
 #   damBreakSlab.sh front WORK_DIR BOUND     mean |Z_3D - Z_2D| over 0.5 <= T <= 2.8, the 3D
 #                                            front interpolated at the 2D run's times, <= BOUND
+#   damBreakSlab.sh layers WORK_DIR BIN_DIR  reported, no bound: each z layer of the 3D
+#                                            fluid at t = 0.134 s and at the end (the
+#                                            mean x velocity and x), against the 2D run's
 #   damBreakSlab.sh bedProbe WORK_DIR BOUND  the back-wall bed probe (every step): mean
 #                                            |p_3D - p_2D| / (rho g a) over the run, the 3D
 #                                            probe interpolated at the 2D run's steps, <= BOUND
@@ -71,6 +74,33 @@ PY
     grep -A4 '^Particles' "$c3/log.particleSetup"
     grep 'time per step' "$work/2d/log.isphFoam" "$c3/log.isphFoam"
     echo "ran $work/2d and $work/3d"
+    "$0" layers "$work" "$bin"
+    ;;
+layers)
+    # The side walls are free-slip, so every layer of the slab should move
+    # as the 2D run does; the layers next to a side wall are where they do not.
+    work=$1 bin=$2
+    for d in 2d 3d; do
+        "$bin/particlesToCsv" -case "$work/$d" -time 0.134096,0.7 -fluidOnly >/dev/null ||
+            fail "particlesToCsv of $work/$d"
+    done
+    python3 - "$work" <<'PY'
+import csv, glob, os, sys
+work = sys.argv[1]
+dx = 0.02
+for d3 in sorted(glob.glob(os.path.join(work, "3d/postProcessing/particlesToCsv/*.csv")),
+                 key=lambda f: float(os.path.basename(f)[:-4])):
+    name = os.path.basename(d3)
+    rows2 = list(csv.DictReader(open(os.path.join(work, "2d/postProcessing/particlesToCsv", name))))
+    mean = lambda rows, k: sum(float(r[k]) for r in rows) / len(rows)
+    print("t = %s s: 2D mean Ux %.4f m/s, mean x %.4f m" % (name[:-4], mean(rows2, "Ux"), mean(rows2, "x")))
+    layers = {}
+    for r in csv.DictReader(open(d3)):
+        layers.setdefault(int(float(r["z"]) // dx), []).append(r)
+    for k in sorted(layers):
+        print("  3D layer %d (z %.2f-%.2f m): %d particles, mean Ux %.4f, mean x %.4f" % (
+            k, k * dx, (k + 1) * dx, len(layers[k]), mean(layers[k], "Ux"), mean(layers[k], "x")))
+PY
     ;;
 front)
     python3 - "$1" "$2" <<'PY'

@@ -18,28 +18,59 @@
 
 using namespace isph;
 
+namespace
+{
+// A block of still water 30 x 12 spacings, its free-surface flags from the
+// density threshold and P on the hydrostatic line of a surface dx/2 above
+// the top row's centres: rho0 g (12 dx - y).
+struct HydrostaticBlock
+{
+    SphModel m;
+    ParticleSet p;
+    NeighbourList nl;
+    static constexpr scalar dx = 0.02;
+    static constexpr scalar top = 12 * dx;
+
+    HydrostaticBlock() : m(isph::test::latticeModel(dx))
+    {
+        m.g = Vector::Zero();
+        m.g[1] = -9.81;
+        p.spacing = dx;
+        label id = 0;
+        for (int i = 0; i < 30; ++i)
+            for (int j = 0; j < 12; ++j)
+            {
+                Vector r = Vector::Zero();
+                r[0] = (i + 0.5) * dx;
+                r[1] = (j + 0.5) * dx;
+                p.add(r, ParticleType::fluid, id++, Vector::Zero(), m.rho0 * 9.81 * (top - r[1]),
+                      m.rho0);
+            }
+        nl.build(p, m.kernel.radius());
+        computeSummationDensity(p, nl, m);
+        DensityThresholdDetector(0.99, m.rho0).detect(p, nl);
+    }
+    bool middle(std::size_t a) const
+    {
+        return p.position[a][0] > 0.2 && p.position[a][0] < 0.4; // the sides' surfaces out of reach
+    }
+    std::unique_ptr<FreeSurfacePressure> ghostFluid() const
+    {
+        return FreeSurfacePressure::New(Dictionary::readString(
+            "FoamFile { object sphSchemes; }\nfreeSurfacePressure { type ghostFluid; }",
+            "system/sphSchemes"));
+    }
+};
+} // namespace
+
 TEST(FreeSurfacePressure, TopRowOfStillWaterGetsItsDepthsHydrostaticPressure)
 {
     ISPH_TWO_DIMENSIONAL_SCENE("a plane lattice of particles");
-    const scalar dx = 0.02;
-    SphModel m = isph::test::latticeModel(dx);
-    m.g = Vector::Zero();
-    m.g[1] = -9.81;
-    ParticleSet p;
-    p.spacing = dx;
-    label id = 0;
-    for (int i = 0; i < 30; ++i)
-        for (int j = 0; j < 12; ++j)
-        {
-            Vector r = Vector::Zero();
-            r[0] = (i + 0.5) * dx;
-            r[1] = (j + 0.5) * dx;
-            p.add(r, ParticleType::fluid, id++, Vector::Zero(), 0, m.rho0);
-        }
-    NeighbourList nl;
-    nl.build(p, m.kernel.radius());
-    computeSummationDensity(p, nl, m);
-    DensityThresholdDetector(0.99, m.rho0).detect(p, nl);
+    HydrostaticBlock b; // the value below does not depend on the particles' pressure
+    const scalar dx = HydrostaticBlock::dx;
+    const SphModel& m = b.m;
+    ParticleSet& p = b.p;
+    const NeighbourList& nl = b.nl;
     const Dictionary d = Dictionary::readString(
         "FoamFile { object sphSchemes; }\nfreeSurfacePressure { type hydrostaticOffset; }",
         "system/sphSchemes");
@@ -91,51 +122,6 @@ TEST(FreeSurfacePressure, TopRowOfStillWaterGetsItsDepthsHydrostaticPressure)
         Dictionary::readString("FoamFile { object sphSchemes; }", "system/sphSchemes");
     EXPECT_FALSE(FreeSurfacePressure::New(none));
 }
-
-namespace
-{
-// A block of still water 30 x 12 spacings, its free-surface flags from the
-// density threshold and P on the hydrostatic line of a surface dx/2 above
-// the top row's centres: rho0 g (12 dx - y).
-struct HydrostaticBlock
-{
-    SphModel m;
-    ParticleSet p;
-    NeighbourList nl;
-    static constexpr scalar dx = 0.02;
-    static constexpr scalar top = 12 * dx;
-
-    HydrostaticBlock() : m(isph::test::latticeModel(dx))
-    {
-        m.g = Vector::Zero();
-        m.g[1] = -9.81;
-        p.spacing = dx;
-        label id = 0;
-        for (int i = 0; i < 30; ++i)
-            for (int j = 0; j < 12; ++j)
-            {
-                Vector r = Vector::Zero();
-                r[0] = (i + 0.5) * dx;
-                r[1] = (j + 0.5) * dx;
-                p.add(r, ParticleType::fluid, id++, Vector::Zero(), m.rho0 * 9.81 * (top - r[1]),
-                      m.rho0);
-            }
-        nl.build(p, m.kernel.radius());
-        computeSummationDensity(p, nl, m);
-        DensityThresholdDetector(0.99, m.rho0).detect(p, nl);
-    }
-    bool middle(std::size_t a) const
-    {
-        return p.position[a][0] > 0.2 && p.position[a][0] < 0.4; // the sides' surfaces out of reach
-    }
-    std::unique_ptr<FreeSurfacePressure> ghostFluid() const
-    {
-        return FreeSurfacePressure::New(Dictionary::readString(
-            "FoamFile { object sphSchemes; }\nfreeSurfacePressure { type ghostFluid; }",
-            "system/sphSchemes"));
-    }
-};
-} // namespace
 
 // freeSurfacePressure ghostFluid: each particle within the support of the
 // surface gets the distance to the surface (the top row dx/2, the next rows

@@ -35,18 +35,39 @@ DifferenceSums differenceSums(const ParticleSet& p, const NeighbourList& nl, con
     return s;
 }
 
+namespace
+{
+// Whether a solid (wall or dummy) particle lies within a's support.
+bool seesASolid(const ParticleSet& p, const NeighbourList& nl, scalar r2max, std::size_t a)
+{
+    for (const std::int32_t* it = nl.begin(a); it != nl.end(a); ++it)
+    {
+        const auto b = static_cast<std::size_t>(*it);
+        if (!isFluid(p.type[b]) && (p.position[a] - p.position[b]).squaredNorm() < r2max)
+            return true;
+    }
+    return false;
+}
+} // namespace
+
 void correctSurfacePressureGradient(const ParticleSet& p, const NeighbourList& nl,
                                     const SphModel& model, std::vector<Vector>& grad,
-                                    bool everywhere)
+                                    CorrectedParticles which)
 {
     const std::size_t n = p.size();
+    const scalar r2max = model.kernel.radius() * model.kernel.radius();
     // L_a is the identity for a full support; a determinant this small means
     // too few neighbours to fit a gradient (a detached droplet).
     const scalar minDeterminant = 0.05;
 #pragma omp parallel for schedule(static)
     for (std::size_t a = 0; a < n; ++a)
     {
-        if (!isFluid(p.type[a]) || !(p.freeSurface[a] || everywhere))
+        if (!isFluid(p.type[a]))
+            continue;
+        const bool corrected =
+            which == CorrectedParticles::all || p.freeSurface[a] ||
+            (which == CorrectedParticles::surfaceAndWalls && seesASolid(p, nl, r2max, a));
+        if (!corrected)
             continue;
         const DifferenceSums s = differenceSums(p, nl, model, a);
         Vector sum = s.sum;
@@ -74,15 +95,15 @@ public:
 class CorrectedSurfaceGradient final : public SurfacePressureGradient
 {
 public:
-    explicit CorrectedSurfaceGradient(bool everywhere) : everywhere_(everywhere) {}
+    explicit CorrectedSurfaceGradient(CorrectedParticles which) : which_(which) {}
     void apply(const ParticleSet& p, const NeighbourList& nl, const SphModel& model,
                std::vector<Vector>& gradPOverRho) const override
     {
-        correctSurfacePressureGradient(p, nl, model, gradPOverRho, everywhere_);
+        correctSurfacePressureGradient(p, nl, model, gradPOverRho, which_);
     }
 
 private:
-    bool everywhere_;
+    CorrectedParticles which_;
 };
 } // namespace
 
@@ -97,8 +118,12 @@ std::unique_ptr<SurfacePressureGradient> SurfacePressureGradient::New(const Dict
          {"corrected",
           [](const ModelCoefficients& c) -> std::unique_ptr<SurfacePressureGradient>
           {
+              const std::string which =
+                  c.getWord("particles", {"surface", "surfaceAndWalls", "all"}, "surface");
               return std::make_unique<CorrectedSurfaceGradient>(
-                  c.getWord("particles", {"surface", "all"}, "surface") == "all");
+                  which == "all"               ? CorrectedParticles::all
+                  : which == "surfaceAndWalls" ? CorrectedParticles::surfaceAndWalls
+                                               : CorrectedParticles::surface);
           }}});
     return table.New(sphSchemes, summary);
 }

@@ -11,7 +11,17 @@
 //     9 mm, the largest speed 0.57 % at t = 0.01 s, the start), but the
 //     impact's noise is 8 times impactPressure's at P1 (docs/pressure.md):
 //     in a violent flow the particles lose their order without the
-//     repulsion.
+//     repulsion.  particles surfaceAndWalls: on the free-surface particles
+//     and on every fluid particle with a wall or dummy particle in its
+//     support.  Next to a fixed wall the symmetric form's P_a term sums the
+//     kernel gradient over wall particles the fluid has slid past, which is
+//     not normal to the wall.  In the 3D slab of damBreakSlab.sh (free-slip
+//     side walls; its layers output) the layer next to each side wall ran
+//     3.6 % slower than the middle at t = 0.1 s with the symmetric form and
+//     as fast with this (by hand), but at t = 0.7 s it is 8 % slower
+//     either way, and the back-wall probe's roughness doubles (SLAB_SCHEMES
+//     of the script, by hand).  On the 2D impact it costs noise
+//     (docs/pressure.md).  No preset uses it.
 //
 // grad(P)/rho for the free-surface (Dirichlet, P = 0) fluid particles with the
 // kernel-gradient-corrected difference form
@@ -65,13 +75,21 @@ struct DifferenceSums
 DifferenceSums differenceSums(const ParticleSet& particles, const NeighbourList& neighbours,
                               const SphModel& model, std::size_t a);
 
-// Overwrites gradPOverRho[a] of the fluid particles flagged freeSurface
-// (everywhere: of every fluid particle); the other entries are left as they
-// are.  A particle whose support is too sparse for L_a (a lone splash) keeps
-// the uncorrected difference form.
+// Which fluid particles take the corrected form: those flagged freeSurface;
+// those and every one with a wall or dummy particle within its support; all.
+enum class CorrectedParticles
+{
+    surface,
+    surfaceAndWalls,
+    all
+};
+
+// Overwrites gradPOverRho[a] of the fluid particles `which` selects; the
+// other entries are left as they are.  A particle whose support is too
+// sparse for L_a (a lone splash) keeps the uncorrected difference form.
 void correctSurfacePressureGradient(const ParticleSet& particles, const NeighbourList& neighbours,
                                     const SphModel& model, std::vector<Vector>& gradPOverRho,
-                                    bool everywhere = false);
+                                    CorrectedParticles which = CorrectedParticles::surface);
 
 class SurfacePressureGradient
 {

@@ -167,7 +167,7 @@ TEST(SurfacePressureGradient, CorrectedEverywhereIsExactForALinearPressureOnJitt
     std::vector<Vector> symmetric;
     computePressureGradient(p, nl, model, symmetric);
     std::vector<Vector> everywhere = symmetric;
-    correctSurfacePressureGradient(p, nl, model, everywhere, true);
+    correctSurfacePressureGradient(p, nl, model, everywhere, CorrectedParticles::all);
     int checked = 0;
     scalar symmetricError = 0;
     for (std::size_t a = 0; a < p.size(); ++a)
@@ -181,4 +181,74 @@ TEST(SurfacePressureGradient, CorrectedEverywhereIsExactForALinearPressureOnJitt
     }
     EXPECT_GT(checked, 40);
     EXPECT_GT(symmetricError, 0.01 * slope.norm() / model.rho0); // the jitter shows there
+}
+
+// particles surfaceAndWalls: a fluid particle with a wall or dummy particle
+// in its support takes the corrected form, and it is exact for a linear
+// pressure there although the fluid has moved off the wall's lattice; one
+// that sees no solid keeps the symmetric form.  (The slab of
+// tests/validation/damBreakSlab.sh, by hand: with the symmetric form the
+// layer next to each free-slip side wall moved 3.6 % slower than the middle
+// at t = 0.1 s; with this, as fast.)
+TEST(SurfacePressureGradient, CorrectedAtWallsIsExactNextToAWallAndLeavesTheInterior)
+{
+    ISPH_TWO_DIMENSIONAL_SCENE("a plane lattice against a wall");
+    const scalar dx = 0.02;
+    const SphModel model = isph::test::latticeModel(dx);
+    ParticleSet p;
+    p.spacing = dx;
+    label id = 0;
+    // Three solid columns at x < 0 (the one next to the fluid wall, the rest
+    // dummy), twelve fluid columns shifted 0.3 dx along y and jittered.
+    for (int i = -3; i < 12; ++i)
+        for (int j = 0; j < 16; ++j)
+        {
+            Vector r = Vector::Zero();
+            r[0] = (i + 0.5) * dx;
+            r[1] = (j + 0.5) * dx;
+            if (i >= 0)
+            {
+                r[0] += 0.1 * std::sin(1.3 * i + 0.7 * j) * dx;
+                r[1] += (0.3 + 0.1 * std::cos(2.1 * i - 0.9 * j)) * dx;
+            }
+            p.add(r,
+                  i >= 0    ? ParticleType::fluid
+                  : i == -1 ? ParticleType::wall
+                            : ParticleType::dummy,
+                  id++, Vector::Zero(), 0, model.rho0);
+        }
+    NeighbourList nl;
+    nl.build(p, model.kernel.radius());
+    computeSummationDensity(p, nl, model);
+    Vector slope = Vector::Zero();
+    slope[0] = -2000;
+    slope[1] = -9810;
+    for (std::size_t a = 0; a < p.size(); ++a)
+        p.pressure[a] = 20000 + slope.dot(p.position[a]);
+    std::vector<Vector> symmetric;
+    computePressureGradient(p, nl, model, symmetric);
+    std::vector<Vector> atWalls = symmetric;
+    correctSurfacePressureGradient(p, nl, model, atWalls, CorrectedParticles::surfaceAndWalls);
+    int nextToTheWall = 0, interior = 0;
+    scalar symmetricError = 0;
+    for (std::size_t a = 0; a < p.size(); ++a)
+    {
+        const Vector& r = p.position[a];
+        if (!isFluid(p.type[a]) || r[1] < 4 * dx || r[1] > 12 * dx)
+            continue; // the bottom and top rows miss support
+        if (r[0] < 1.5 * dx)
+        {
+            EXPECT_NEAR((atWalls[a] - slope / model.rho0).norm(), 0, 1e-9 * slope.norm());
+            symmetricError = std::max(symmetricError, (symmetric[a] - slope / model.rho0).norm());
+            ++nextToTheWall;
+        }
+        else if (r[0] > 4 * dx && r[0] < 8 * dx)
+        {
+            EXPECT_EQ(atWalls[a], symmetric[a]);
+            ++interior;
+        }
+    }
+    EXPECT_GT(nextToTheWall, 10);
+    EXPECT_GT(interior, 20);
+    EXPECT_GT(symmetricError, 0.02 * slope.norm() / model.rho0);
 }

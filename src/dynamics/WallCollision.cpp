@@ -6,13 +6,15 @@
 #include "neighbourhood/NeighbourList.hpp"
 #include "particles/ParticleSet.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace isph
 {
 
 std::size_t separateFromWalls(ParticleSet& p, const NeighbourList& nl, const SphModel& model,
-                              scalar minDistance, std::vector<Vector>& push)
+                              scalar minDistance, std::vector<Vector>& push,
+                              CollisionDirection direction)
 {
     const std::size_t n = p.size();
     // minDistance is given for 2D, where the point of a wall line farthest
@@ -29,6 +31,11 @@ std::size_t separateFromWalls(ParticleSet& p, const NeighbourList& nl, const Sph
         if (!isFluid(p.type[a]))
             continue;
         Vector shift = Vector::Zero();
+        // wallNormal: the wall's normal at a, from the solid particles in
+        // its support, n ~ sum_b (r_a - r_b) W_ab (pointing into the fluid).
+        Vector wallward = Vector::Zero();
+        const bool alongNormal = direction == CollisionDirection::wallNormal;
+        const scalar r2support = model.kernel.radius() * model.kernel.radius();
         for (const std::int32_t* it = nl.begin(a); it != nl.end(a); ++it)
         {
             const auto b = static_cast<std::size_t>(*it);
@@ -36,14 +43,29 @@ std::size_t separateFromWalls(ParticleSet& p, const NeighbourList& nl, const Sph
                 continue;
             const Vector rab = p.position[a] - p.position[b];
             const scalar d2 = rab.squaredNorm();
+            if (alongNormal && d2 < r2support)
+                wallward += model.kernel.W(std::sqrt(d2)) * rab;
             if (d2 >= dmin * dmin || d2 == 0)
                 continue;
             const scalar d = std::sqrt(d2);
             const Vector normal = rab / d;
             shift += (dmin - d) * normal;
+            if (alongNormal)
+                continue;
             const scalar approach = p.velocity[a].dot(normal);
             if (approach < 0)
                 p.velocity[a] -= approach * normal;
+        }
+        if (alongNormal && shift.squaredNorm() > 0 && wallward.squaredNorm() > 0)
+        {
+            // The push and the stop along the wall's normal only: the parts
+            // along the joining lines that are tangential to the wall would
+            // brake a particle sliding past the wall particles.
+            const Vector wallNormal = wallward.normalized();
+            shift = std::max<scalar>(shift.dot(wallNormal), 0) * wallNormal;
+            const scalar approach = p.velocity[a].dot(wallNormal);
+            if (approach < 0)
+                p.velocity[a] -= approach * wallNormal;
         }
         if (shift.squaredNorm() > 0)
         {
@@ -72,15 +94,19 @@ public:
 class MinimumDistanceCollision final : public WallCollision
 {
 public:
-    explicit MinimumDistanceCollision(scalar minDistance) : minDistance_(minDistance) {}
+    MinimumDistanceCollision(scalar minDistance, CollisionDirection direction)
+        : minDistance_(minDistance), direction_(direction)
+    {
+    }
     std::size_t separate(ParticleSet& p, const NeighbourList& nl, const SphModel& model,
                          std::vector<Vector>& work) const override
     {
-        return separateFromWalls(p, nl, model, minDistance_, work);
+        return separateFromWalls(p, nl, model, minDistance_, work, direction_);
     }
 
 private:
     scalar minDistance_;
+    CollisionDirection direction_;
 };
 } // namespace
 
@@ -100,7 +126,10 @@ std::unique_ptr<WallCollision> WallCollision::New(const Dictionary& sphSchemes,
                         "a value in (0.5, 1) (units of dx; wall particles sit dx/2 behind the "
                         "wall line)",
                         d);
-              return std::make_unique<MinimumDistanceCollision>(d);
+              const bool normal =
+                  c.getWord("direction", {"line", "wallNormal"}, "line") == "wallNormal";
+              return std::make_unique<MinimumDistanceCollision>(
+                  d, normal ? CollisionDirection::wallNormal : CollisionDirection::line);
           }}});
     return table.New(sphSchemes, summary);
 }

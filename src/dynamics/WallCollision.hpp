@@ -13,9 +13,17 @@
 // The value is the 2D one: in 3D the distance applied is sqrt(3/2) times it
 // (0.92 dx for 0.75), the middle of four wall particles of a face being
 // sqrt(3)/2 dx from them.
+// direction line (the default) pushes along each joining line and removes
+// the velocity towards each wall particle; direction wallNormal pushes and
+// stops along the wall's normal only (n from sum_b (r_a - r_b) W_ab over the
+// solid neighbours), so that a particle sliding past the wall particles
+// keeps its tangential velocity.  With `line`, a particle within minDistance
+// of the wall particles' plane loses the part of its velocity towards each
+// wall particle it slides towards: in 3D (0.92 dx, the side layers 1 dx
+// from the wall particles) that brakes flow along a free-slip wall.
 // The wallCollision family of system/sphSchemes:
 //   wallCollision { type none; }
-//   wallCollision { type minimumDistance; minDistance 0.75; }
+//   wallCollision { type minimumDistance; minDistance 0.75; direction line; }
 #include "core/Types.hpp"
 
 #include <memory>
@@ -30,9 +38,16 @@ class NeighbourList;
 class Dictionary;
 struct SphModel;
 
+enum class CollisionDirection
+{
+    line,      // along each line joining the particle to a wall particle
+    wallNormal // along the wall's normal at the particle
+};
+
 // minDistance in units of dx; returns how many fluid particles were moved.
 std::size_t separateFromWalls(ParticleSet& particles, const NeighbourList& neighbours,
-                              const SphModel& model, scalar minDistance, std::vector<Vector>& work);
+                              const SphModel& model, scalar minDistance, std::vector<Vector>& work,
+                              CollisionDirection direction = CollisionDirection::line);
 
 class WallCollision
 {

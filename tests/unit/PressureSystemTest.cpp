@@ -157,6 +157,45 @@ TEST(WallPressure, DummiesFollowTheirWallAndDryWallsTheFluid)
 // A fluid particle closer than minDistance dx to a wall particle is moved
 // back to that distance, and its velocity towards the wall is removed (the
 // tangential part is kept).
+// A fluid particle sliding along a row of wall particles, within
+// minDistance of the one it slides towards.  direction line removes the
+// velocity along the joining line, so it loses speed along the wall (the 3D
+// slab of damBreakSlab.sh, by hand: the layers next to its free-slip side
+// walls 8 % slow at t = 0.7 s, 0.5 % without the collision); wallNormal
+// pushes it off and keeps its tangential velocity.
+TEST(WallCollision, WallNormalKeepsTheVelocityAlongTheWall)
+{
+    const SphModel m = model();
+    const scalar dx = m.spacing;
+    for (const auto direction : {CollisionDirection::line, CollisionDirection::wallNormal})
+    {
+        ParticleSet p;
+        p.spacing = dx;
+        for (int i = -4; i <= 4; ++i)
+            p.add(at(i * dx, 0), ParticleType::wall, i + 4);
+        Vector u = Vector::Zero();
+        u[0] = 1;
+        p.add(at(-0.3 * dx, 0.55 * dx), ParticleType::fluid, 100, u);
+        NeighbourList nl;
+        nl.build(p, m.kernel.radius());
+        std::vector<Vector> work;
+        EXPECT_EQ(separateFromWalls(p, nl, m, 0.75, work, direction), 1u);
+        for (std::size_t i = 0; i < p.size(); ++i)
+        {
+            if (p.id[i] != 100)
+                continue;
+            EXPECT_GT(p.position[i][1], 0.55 * dx); // pushed off the wall
+            if (direction == CollisionDirection::line)
+                EXPECT_LT(p.velocity[i][0], 0.9);
+            else
+            {
+                EXPECT_NEAR(p.velocity[i][0], 1.0, 1e-2);
+                EXPECT_NEAR(p.position[i][0], -0.3 * dx, 0.02 * dx);
+            }
+        }
+    }
+}
+
 TEST(WallCollision, KeepsFluidOffTheWallAndStopsItsApproach)
 {
     SphModel m = model();

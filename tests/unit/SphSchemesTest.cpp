@@ -84,7 +84,7 @@ TEST(SphSchemes, EachModelReadsItsOwnCoefficients)
               "walls density)");
     EXPECT_EQ(summaryOf(s, "pressureSource"), "mixed (densityWeight 0.1, nearSurface full)");
     EXPECT_EQ(summaryOf(s, "shifting"), "fickian (coefficient 0.02, maxShift 0.2)");
-    EXPECT_EQ(summaryOf(s, "wallCollision"), "minimumDistance (minDistance 0.75)");
+    EXPECT_EQ(summaryOf(s, "wallCollision"), "minimumDistance (minDistance 0.75, direction line)");
     EXPECT_EQ(s.wallShear, WallShear::slip);
     EXPECT_TRUE(s.freeSurface->keepsSparseInterior());
     const KernelModel k = readKernelModel(schemesFrom("kernel { type wendlandC2; }"));

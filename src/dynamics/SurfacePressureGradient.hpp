@@ -19,9 +19,10 @@
 //     side walls; its layers output) the layer next to each side wall ran
 //     3.6 % slower than the middle at t = 0.1 s with the symmetric form and
 //     as fast with this (by hand), but at t = 0.7 s it is 8 % slower
-//     either way, and the back-wall probe's roughness doubles (SLAB_SCHEMES
-//     of the script, by hand).  On the 2D impact it costs noise
-//     (docs/pressure.md).  No preset uses it.
+//     either way (the wall collision, WallCollision.hpp), and the 2D
+//     back-wall probe's roughness more than doubles (SLAB_SCHEMES of the
+//     script, by hand).  On the 2D impact it costs noise (docs/pressure.md).
+//     No preset uses it.
 //
 // grad(P)/rho for the free-surface (Dirichlet, P = 0) fluid particles with the
 // kernel-gradient-corrected difference form

@@ -23,6 +23,8 @@ std::size_t separateFromWalls(ParticleSet& p, const NeighbourList& nl, const Sph
     // scales by sqrt(dim/2): 0.75 dx in 2D is 0.92 dx in 3D.  With 0.75 in 3D
     // the stress suite's 3D drop and impact had fluid 0.2 dx behind a face.
     const scalar dmin = minDistance * std::sqrt(dim / 2.0) * model.spacing;
+    const bool alongNormal = direction == CollisionDirection::wallNormal;
+    const scalar r2support = model.kernel.radius() * model.kernel.radius();
     push.assign(n, Vector::Zero());
     std::size_t moved = 0;
 #pragma omp parallel for schedule(dynamic, 128) reduction(+ : moved)
@@ -34,8 +36,6 @@ std::size_t separateFromWalls(ParticleSet& p, const NeighbourList& nl, const Sph
         // wallNormal: the wall's normal at a, from the solid particles in
         // its support, n ~ sum_b (r_a - r_b) W_ab (pointing into the fluid).
         Vector wallward = Vector::Zero();
-        const bool alongNormal = direction == CollisionDirection::wallNormal;
-        const scalar r2support = model.kernel.radius() * model.kernel.radius();
         for (const std::int32_t* it = nl.begin(a); it != nl.end(a); ++it)
         {
             const auto b = static_cast<std::size_t>(*it);

@@ -29,17 +29,14 @@ SmoothingKernel::SmoothingKernel(Type type, scalar h)
     }
 }
 
-SmoothingKernel SmoothingKernel::latticeNormalisedGradient(scalar spacing) const
+SmoothingKernel::LatticeSums SmoothingKernel::latticeSums(scalar spacing) const
 {
-    // The lattice sums over the points within reach of the origin, by
-    // symmetry one diagonal entry of the moment matrix: sum_b x_b^2 F(r_b)
-    // against sum_b W(r_b) (the volume 1 / sum W of each point).
     const int reach = static_cast<int>(std::ceil(radius() / spacing)) + 1;
     const int width = 2 * reach + 1;
     int total = 1;
     for (int d = 0; d < dim; ++d)
         total *= width;
-    scalar sumW = 0, moment = 0;
+    LatticeSums sums;
     for (int k = 0; k < total; ++k)
     {
         int code = k;
@@ -50,12 +47,19 @@ SmoothingKernel SmoothingKernel::latticeNormalisedGradient(scalar spacing) const
             code /= width;
         }
         const scalar distance = r.norm();
-        sumW += W(distance);
+        sums.W += W(distance);
         if (distance > 0)
-            moment -= r[0] * r[0] * dWdr(distance) / distance;
+            sums.moment -= r[0] * r[0] * dWdr(distance) / distance;
     }
+    return sums;
+}
+
+SmoothingKernel SmoothingKernel::latticeNormalisedGradient(scalar spacing) const
+{
+    // Each lattice point stands for the volume 1 / sum W (the lattice mass's).
+    const LatticeSums sums = latticeSums(spacing);
     SmoothingKernel scaled = *this;
-    scaled.gradientScale_ = gradientScale_ * sumW / moment;
+    scaled.gradientScale_ = gradientScale_ * sums.W / sums.moment;
     scaled.sigmaGrad_ = sigma_ * scaled.gradientScale_;
     return scaled;
 }

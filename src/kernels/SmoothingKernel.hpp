@@ -37,6 +37,16 @@ public:
     // W's by the factor.
     SmoothingKernel latticeNormalisedGradient(scalar spacing) const;
 
+    // Over the regular lattice of spacing dx within reach of a point of it:
+    // sum_b W(r_b), and one diagonal entry of -sum_b r_b (x) grad W (the
+    // others are equal by symmetry), sum_b x_b^2 (-dW/dr / r).
+    struct LatticeSums
+    {
+        scalar W = 0;
+        scalar moment = 0;
+    };
+    LatticeSums latticeSums(scalar spacing) const;
+
     // The factor the derivatives carry (1 unless latticeNormalisedGradient).
     scalar gradientScale() const { return gradientScale_; }
 

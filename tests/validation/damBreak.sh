@@ -35,16 +35,22 @@ summaryRow() {
                    END { print best }' "$1/postProcessing/dynamicPressure/summary.dat"
 }
 
+# copyTutorial SOURCE_DIR WORK_DIR TUTORIAL: the tutorial, cleaned, with the
+# RunFunctions, bashrc and presets its Allrun needs, under WORK_DIR.
+copyTutorial() {
+    rm -rf "$2"
+    mkdir -p "$2/tutorials" "$2/etc" || exit 1
+    cp -r "$1/tutorials/$3" "$2/tutorials/" || exit 1
+    cp "$1/etc/RunFunctions" "$1/etc/bashrc" "$2/etc/" || exit 1
+    cp -r "$1/etc/caseDicts" "$2/etc/" || exit 1
+    (cd "$2/tutorials/$3" && ./Allclean >/dev/null)
+}
+
 case "$mode" in
 run)
     src=$1 bin=$2 work=$3 variant=$4
-    rm -rf "$work"
-    mkdir -p "$work/tutorials" "$work/etc" || exit 1
-    cp -r "$src/tutorials/damBreak" "$work/tutorials/" || exit 1
-    cp "$src/etc/RunFunctions" "$src/etc/bashrc" "$work/etc/" || exit 1
-    cp -r "$src/etc/caseDicts" "$work/etc/" || exit 1
+    copyTutorial "$src" "$work" damBreak
     case_dir="$work/tutorials/damBreak"
-    (cd "$case_dir" && ./Allclean >/dev/null)
     if [ "$variant" = fast ]; then
         sed -i 's/^spacing .*/spacing             0.05;/' "$case_dir/system/particleSetupDict"
         sed -i 's/^endTime .*/endTime         0.69282768;/' "$case_dir/system/controlDict"
@@ -66,25 +72,15 @@ run)
 runTutorial)
     # Any tutorial, as it is: copied with what its Allrun needs, then run.
     src=$1 bin=$2 work=$3 tutorial=$4
-    rm -rf "$work"
-    mkdir -p "$work/tutorials" "$work/etc" || exit 1
-    cp -r "$src/tutorials/$tutorial" "$work/tutorials/" || exit 1
-    cp "$src/etc/RunFunctions" "$src/etc/bashrc" "$work/etc/" || exit 1
-    cp -r "$src/etc/caseDicts" "$work/etc/" || exit 1
-    (cd "$work/tutorials/$tutorial" && ./Allclean >/dev/null)
+    copyTutorial "$src" "$work" "$tutorial"
     export PATH="$bin:$PATH"
     "$work/tutorials/$tutorial/Allrun" || fail "Allrun of $work/tutorials/$tutorial"
     echo "ran $work/tutorials/$tutorial"
     ;;
 runTutorialAt)
     src=$1 bin=$2 work=$3 tutorial=$4 spacing=$5
-    rm -rf "$work"
-    mkdir -p "$work/tutorials" "$work/etc" || exit 1
-    cp -r "$src/tutorials/$tutorial" "$work/tutorials/" || exit 1
-    cp "$src/etc/RunFunctions" "$src/etc/bashrc" "$work/etc/" || exit 1
-    cp -r "$src/etc/caseDicts" "$work/etc/" || exit 1
+    copyTutorial "$src" "$work" "$tutorial"
     case="$work/tutorials/$tutorial"
-    (cd "$case" && ./Allclean >/dev/null)
     sed -i "s/^spacing .*/spacing             $spacing;/" "$case/system/particleSetupDict"
     grep -q "^spacing             $spacing;" "$case/system/particleSetupDict" ||
         fail "no spacing line in $case/system/particleSetupDict"

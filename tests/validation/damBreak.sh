@@ -20,7 +20,9 @@
 #   damBreak.sh hydrostatic CASE_DIR BOUND     RMS p_dynamic/(rho g a), x <= a, at T = 1.05
 #                                              below BOUND and below its value at T = 0.35
 #   damBreak.sh bedProbe CASE_DIR BOUND        bed probe at the back wall, every step: the 99th
-#                                              percentile of |p_n - p_(n-1)| at most BOUND rho g a
+#                                              percentile of |p_n - p_(n-1)| at most BOUND rho g a;
+#                                              reported: how many of the largest jumps follow a
+#                                              drop of the step size (log.isphFoam)
 #   damBreak.sh fieldsKept CASE_DIR            dynamicPressure re-run on a time changes nothing
 # Each check prints the measured numbers and exits 1 when they miss.
 set -u
@@ -135,6 +137,33 @@ bedProbe)
         "$1"/postProcessing/bedProbe/*/p | sort -g | awk '{ v[NR] = $1 } END { k = int(0.99 * (NR - 1)) + 1; print v[k], v[int(0.5 * (NR - 1)) + 1], NR }')
     read -r p99 median n <<<"$result"
     echo "bed probe at the back wall, $n steps: step-to-step |dp| 99th percentile $p99 rho g a (bound $2), median $median"
+    # Reported, no bound: how many of the 20 largest jumps come within three
+    # steps after the step size fell by more than 1 % (the write schedule's
+    # re-plan: n steps to the next write become n + 1).  The pressure of the
+    # mixed source rings after such a drop; that of the density-invariant
+    # source jumps without one.
+    if [ -f "$1/log.isphFoam" ]; then
+        python3 - "$1" <<'PY'
+import glob, re, sys
+case = sys.argv[1]
+steps = []
+for line in open(case + "/log.isphFoam"):
+    m = re.match(r"deltaT = (\S+)", line)
+    if m:
+        steps.append(float(m.group(1)))
+p = []
+for f in sorted(glob.glob(case + "/postProcessing/bedProbe/*/p")):
+    p += [float(l.split()[1]) for l in open(f) if l.strip() and not l.startswith("#")]
+n = min(len(steps), len(p))
+jumps = sorted(range(2, n), key=lambda k: -abs(p[k] - p[k - 1]))[:20]
+drops = [k for k in range(1, n) if steps[k] < 0.99 * steps[k - 1]]
+near = set(d + i for d in drops for i in (1, 2, 3))
+after = sum(1 for k in jumps if k in near)
+print("bed probe: %d of the %d largest jumps within 3 steps after one of the %d step-size drops "
+      "of more than 1 %% (by chance: %.1f)"
+      % (after, len(jumps), len(drops), len(jumps) * len(near & set(range(2, n))) / max(1, n - 2)))
+PY
+    fi
     awk -v m="$p99" -v b="$2" 'BEGIN { exit !(m <= b) }' || fail "bed probe jumps: 99th percentile $p99 rho g a (<= $2 wanted)"
     ;;
 fieldsKept)

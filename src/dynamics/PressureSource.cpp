@@ -21,10 +21,11 @@ class DensityAndVelocitySource final : public PressureSource
 {
 public:
     DensityAndVelocitySource(scalar densityWeight, bool divergence, bool compressionOnly,
-                             const FreeSurfaceDetector& surface, bool errorCompensating = false)
+                             const FreeSurfaceDetector& surface, bool errorCompensating = false,
+                             scalar stepAveraging = 0)
         : weight_(densityWeight), divergence_(divergence), compressionOnly_(compressionOnly),
           errorCompensating_(errorCompensating), holdSparseInterior_(surface.keepsSparseInterior()),
-          floorError_(surface.densityRatio() - 1)
+          floorError_(surface.densityRatio() - 1), stepAveraging_(stepAveraging)
     {
     }
 
@@ -35,6 +36,7 @@ public:
         const auto dummy = static_cast<std::uint8_t>(ParticleType::dummy);
         const scalar r2max = model.kernel.radius() * model.kernel.radius();
         const scalar sourceScale = 1 / (model.rho0 * dt * dt);
+        const scalar weight = stepWeight(dt);
         const bool needNeighbours = divergence_ || compressionOnly_;
         source.assign(n, 0);
 #pragma omp parallel for schedule(static)
@@ -82,18 +84,42 @@ public:
                             (1 + std::abs(densityError) / model.rho0) * rate / (dt * dt);
             }
             else
-                source[a] = weight_ * densityError * sourceScale -
+                source[a] = weight * densityError * sourceScale -
                             (divergence_ ? divergence / (p.density[a] * dt) : 0);
         }
     }
 
 private:
+    // The density weight of this step (called once a step).  With
+    // stepAveraging N the weight is densityWeight dt / dtMean, dtMean the
+    // mean step (an exponential mean over about N steps, started at the
+    // first): the density error then relaxes over dtMean / densityWeight
+    // however the step changes from one step to the next.  With the weight
+    // per step, the relief flow the density term asked for on the last step
+    // (a divergence of about weight error / dt_last) comes back in this
+    // step's div u* over dt, and a step 4.5 % shorter than the last
+    // unbalanced the two: the dam break's back-wall bed probe fell by
+    // 0.1-0.16 rho g a on every step the write schedule cut the step by 3-6 %
+    // (tutorials/damBreak with impactPressure; damBreak.sh bedProbe).
+    scalar stepWeight(scalar dt) const
+    {
+        if (!(stepAveraging_ > 0))
+            return weight_;
+        if (!(meanStep_ > 0))
+            meanStep_ = dt;
+        const scalar w = std::min<scalar>(1, weight_ * dt / meanStep_);
+        meanStep_ += (dt - meanStep_) / stepAveraging_;
+        return w;
+    }
+
     scalar weight_;
     bool divergence_;
     bool compressionOnly_;
     bool errorCompensating_;
     bool holdSparseInterior_;
     scalar floorError_; // beta - 1
+    scalar stepAveraging_;
+    mutable scalar meanStep_ = 0; // the state of stepWeight
 };
 
 bool readCompressionOnly(const ModelCoefficients& c)
@@ -134,8 +160,11 @@ const SourceTable& sourceTable()
           {
               const scalar weight = c.get<double>("densityWeight", 0.05);
               c.require(weight >= 0 && weight <= 1, "densityWeight", "a value in [0, 1]", weight);
-              return std::make_unique<DensityAndVelocitySource>(weight, true,
-                                                                readCompressionOnly(c), s);
+              const scalar averaging = c.get<double>("stepAveraging", 0.0);
+              c.require(averaging == 0 || (averaging >= 1 && averaging <= 1e6), "stepAveraging",
+                        "0 (the weight per step) or a number of steps in [1, 1e6]", averaging);
+              return std::make_unique<DensityAndVelocitySource>(
+                  weight, true, readCompressionOnly(c), s, false, averaging);
           }}});
     return table;
 }

@@ -11,12 +11,18 @@
 //       s_a = -div(u*)_a / dt
 //     the divergence-free source (Cummins & Rudman 1999; Lind et al. 2012):
 //     smooth, but density errors are not corrected (see DensityCorrection);
-//   mixed { densityWeight 0.05; nearSurface full; }
+//   mixed { densityWeight 0.05; nearSurface full; stepAveraging 0; }
 //       s_a = densityWeight (rho*_a - rho0) / (rho0 dt^2) - div(u*)_a / dt,
 //       rho_a div(u*)_a = sum_b m (u*_b - u*_a).grad W_ab
 //     the velocity divergence keeps the field smooth and the small density
 //     term keeps the density from drifting (its 1/dt^2 alone grows stiffer
-//     as dt shrinks).
+//     as dt shrinks).  stepAveraging N (default 0: off): the weight is
+//     densityWeight dt / dtMean, dtMean an exponential mean of the steps over
+//     about N steps, so that the density error relaxes over dtMean /
+//     densityWeight whatever the step does from one step to the next.  With
+//     the weight per step, a step cut by the write schedule (3-6 %) makes the
+//     pressure ring (the dam break's back-wall bed probe, damBreak.sh
+//     bedProbe; measured in PressureSource.cpp).
 //   errorCompensating { nearSurface full; }
 //       s_a = |dt div(u*)_a| (rho*_a - rho0) / (rho0 dt^2)
 //             - (1 + |rho*_a - rho0| / rho0) div(u*)_a / dt

@@ -75,3 +75,65 @@ TEST(PressureSource, ErrorCompensatingWeighsEachTermByTheOther)
     const std::vector<scalar> mixed = sourceOf("pressureSource { type mixed; }", p, nl, m, dt);
     EXPECT_NEAR(mixed[0], 0.05 * error / (dt * dt), 1e-9 / (dt * dt));
 }
+
+// mixed with stepAveraging: the density weight is densityWeight dt / dtMean,
+// so the rate at which the density term asks the flow to relieve the error,
+// source x dt = weight error / dt, stays what it was when the step is cut by
+// 5 % (with the weight per step it rises by 1 / 0.95), and the weight
+// returns to densityWeight once the mean has followed the step.
+TEST(PressureSource, StepAveragingKeepsTheDensityRelaxationRateAcrossAStepCut)
+{
+    ISPH_TWO_DIMENSIONAL_SCENE("a plane lattice of particles");
+    const scalar dx = 0.02, error = 0.01, dt = 1e-3;
+    const SphModel m = isph::test::latticeModel(dx);
+    ParticleSet p;
+    p.spacing = dx;
+    label id = 0;
+    for (int i = 0; i < 10; ++i)
+        for (int j = 0; j < 10; ++j)
+        {
+            Vector r = Vector::Zero();
+            r[0] = i * dx;
+            r[1] = j * dx;
+            p.add(r, ParticleType::fluid, id++, Vector::Zero(), 0, m.rho0 * (1 + error));
+        }
+    NeighbourList nl;
+    nl.build(p, m.kernel.radius());
+    const DensityThresholdDetector surface(0.99, m.rho0);
+    const auto source = [&](const std::string& entry)
+    {
+        const Dictionary d = Dictionary::readString("FoamFile { object sphSchemes; }\n" + entry,
+                                                    "system/sphSchemes");
+        return PressureSource::New(d, m, surface);
+    };
+    const auto averaged =
+        source("pressureSource { type mixed; densityWeight 0.1; stepAveraging 10; }");
+    const auto perStep = source("pressureSource { type mixed; densityWeight 0.1; }");
+    std::vector<scalar> s;
+    const auto rate = [&](PressureSource& model, scalar step)
+    {
+        model.compute(p, nl, m, step, s);
+        return s[55] * step; // weight x error / step
+    };
+    for (int k = 0; k < 30; ++k)
+    {
+        EXPECT_NEAR(rate(*averaged, dt), 0.1 * error / dt, 1e-9 * 0.1 * error / dt);
+        rate(*perStep, dt);
+    }
+    const scalar cut = 0.95 * dt;
+    EXPECT_NEAR(rate(*averaged, cut), 0.1 * error / dt, 1e-9 * 0.1 * error / dt);
+    EXPECT_NEAR(rate(*perStep, cut), 0.1 * error / cut, 1e-9 * 0.1 * error / cut);
+    for (int k = 0; k < 200; ++k)
+        rate(*averaged, cut);
+    EXPECT_NEAR(rate(*averaged, cut), 0.1 * error / cut, 1e-6 * 0.1 * error / cut);
+
+    try
+    {
+        source("pressureSource { type mixed; stepAveraging 0.5; }");
+        ADD_FAILURE() << "stepAveraging 0.5 was accepted";
+    }
+    catch (const std::exception& e)
+    {
+        EXPECT_NE(std::string(e.what()).find("stepAveraging"), std::string::npos) << e.what();
+    }
+}

@@ -137,9 +137,10 @@ bedProbe)
         "$1"/postProcessing/bedProbe/*/p | sort -g | awk '{ v[NR] = $1 } END { k = int(0.99 * (NR - 1)) + 1; print v[k], v[int(0.5 * (NR - 1)) + 1], NR }')
     read -r p99 median n <<<"$result"
     echo "bed probe at the back wall, $n steps: step-to-step |dp| 99th percentile $p99 rho g a (bound $2), median $median"
-    # Reported, no bound: how many of the 20 largest jumps come within three
-    # steps after the step size fell by more than 1 % (the write schedule's
-    # re-plan: n steps to the next write become n + 1).  The pressure of the
+    # Reported, no bound: how many of the 20 largest jumps come on a step
+    # whose size fell by more than 1 % from the last (the write schedule's
+    # re-plan: n steps to the next write become n + 1) or on the two after it
+    # (the probe file's first line is t = 0, so its line k is step k).  The pressure of the
     # mixed source rings after such a drop; that of the density-invariant
     # source jumps without one.
     if [ -f "$1/log.isphFoam" ]; then
@@ -157,10 +158,10 @@ for f in sorted(glob.glob(case + "/postProcessing/bedProbe/*/p")):
 n = min(len(steps), len(p))
 jumps = sorted(range(2, n), key=lambda k: -abs(p[k] - p[k - 1]))[:20]
 drops = [k for k in range(1, n) if steps[k] < 0.99 * steps[k - 1]]
-near = set(d + i for d in drops for i in (1, 2, 3))
+near = set(d + i for d in drops for i in (1, 2, 3))  # probe line d + 1 is the step of steps[d]
 after = sum(1 for k in jumps if k in near)
-print("bed probe: %d of the %d largest jumps within 3 steps after one of the %d step-size drops "
-      "of more than 1 %% (by chance: %.1f)"
+print("bed probe: %d of the %d largest jumps on or within 2 steps after one of the %d "
+      "step-size drops of more than 1 %% (by chance: %.1f)"
       % (after, len(jumps), len(drops), len(jumps) * len(near & set(range(2, n))) / max(1, n - 2)))
 PY
     fi

@@ -44,6 +44,8 @@ StepDriver::StepDriver(const SolverSettings& settings, const RunControl& control
     last_.maxSpeed = maxFluidSpeed(start.particles);
     last_.maxAcceleration = carriedOr(start, "maxAcceleration", model.g.norm());
     last_.maxDensityRate = carriedOr(start, "maxDensityRate", 0);
+    if (settings.schemes.pressureSource)
+        settings.schemes.pressureSource->restoreState(start.fieldScalars);
     fields_.particles = std::move(start.particles);
 }
 
@@ -115,6 +117,8 @@ ParticleFile StepDriver::state(double t) const
     file.fieldScalars["deltaT"] = timeStep_.previous();
     file.fieldScalars["maxAcceleration"] = last_.maxAcceleration;
     file.fieldScalars["maxDensityRate"] = last_.maxDensityRate;
+    if (settings_.schemes.pressureSource)
+        settings_.schemes.pressureSource->storeState(file.fieldScalars);
     if (settings_.turbulence && fields_.nut.size() == fields_.particles.size())
         file.extraScalars["nut"] = std::vector<double>(fields_.nut.begin(), fields_.nut.end());
     return file;

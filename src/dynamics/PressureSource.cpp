@@ -89,7 +89,21 @@ public:
         }
     }
 
+    void storeState(std::map<std::string, double>& data) const override
+    {
+        if (stepAveraging_ > 0 && meanStep_ > 0)
+            data[meanStepKey] = meanStep_;
+    }
+    void restoreState(const std::map<std::string, double>& data) const override
+    {
+        const auto it = data.find(meanStepKey);
+        if (stepAveraging_ > 0 && it != data.end() && it->second > 0)
+            meanStep_ = it->second;
+    }
+
 private:
+    static constexpr const char* meanStepKey = "pressureSourceMeanStep";
+
     // The density weight of this step (called once a step).  With
     // stepAveraging N the weight is densityWeight dt / dtMean, dtMean the
     // mean step (an exponential mean over about N steps, started at the

@@ -22,7 +22,8 @@
 //     densityWeight whatever the step does from one step to the next.  With
 //     the weight per step, a step cut by the write schedule (3-6 %) makes the
 //     pressure ring (the dam break's back-wall bed probe, damBreak.sh
-//     bedProbe; measured in PressureSource.cpp).
+//     bedProbe; measured in PressureSource.cpp).  The mean is carried in the
+//     written files (pressureSourceMeanStep), so a restart goes on with it.
 //   errorCompensating { nearSurface full; }
 //       s_a = |dt div(u*)_a| (rho*_a - rho0) / (rho0 dt^2)
 //             - (1 + |rho*_a - rho0| / rho0) div(u*)_a / dt
@@ -41,6 +42,7 @@
 // at beta rho0: a gap in a disordered support, not expansion.
 #include "core/Types.hpp"
 
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
@@ -58,6 +60,12 @@ class PressureSource
 {
 public:
     virtual ~PressureSource() = default;
+
+    // What a restart needs to go on as the uninterrupted run would
+    // (stepAveraging's mean step), as the written file's field data: stored
+    // with every state written, restored from the state a run starts from.
+    virtual void storeState(std::map<std::string, double>&) const {}
+    virtual void restoreState(const std::map<std::string, double>&) const {}
 
     // s_a for every particle that is an unknown of the equation (not a
     // dummy; not on the free surface unless surfaceUnknowns); other entries

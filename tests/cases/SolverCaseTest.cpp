@@ -104,16 +104,20 @@ namespace
 {
 // Runs the coarse dam break to t = 0.2 in one go and in two halves (the
 // second from latestTime) and returns the largest position difference at
-// t = 0.2.  maxCo: the controlDict value, with any further keywords after it.
-double restartMismatch(const std::string& name, const std::string& maxCo)
+// t = 0.2.  maxCo: the controlDict value, with any further keywords after it;
+// schemes: appended to both runs' system/sphSchemes.
+double restartMismatch(const std::string& name, const std::string& maxCo,
+                       const std::string& schemes = "")
 {
     ScratchCase whole = coarseDamBreak(name + "Whole", 0.2, 0.05);
     whole.set("system/controlDict", "maxCo", maxCo);
+    std::ofstream(whole.dir() / "system/sphSchemes", std::ios::app) << schemes << "\n";
     EXPECT_EQ(whole.run("particleSetup"), 0);
     EXPECT_EQ(whole.run("isphFoam"), 0) << whole.log("isphFoam");
 
     ScratchCase parts = coarseDamBreak(name + "Parts", 0.1, 0.05);
     parts.set("system/controlDict", "maxCo", maxCo);
+    std::ofstream(parts.dir() / "system/sphSchemes", std::ios::app) << schemes << "\n";
     EXPECT_EQ(parts.run("particleSetup"), 0);
     EXPECT_EQ(parts.run("isphFoam", "", ".1"), 0) << parts.log("isphFoam", ".1");
     parts.set("system/controlDict", "startFrom", "latestTime");
@@ -153,6 +157,18 @@ TEST(Restart, LatestTimeContinuesTheSameRun)
 TEST(Restart, ContinuesTheSameRunWithTheDensityChangeLimit)
 {
     EXPECT_LT(restartMismatch("RestartDensityLimit", "0.2; maxDensityChange 0.005"), 1e-9);
+}
+
+// The mixed source's stepAveraging keeps a mean of the steps: it is carried
+// in the written field data (pressureSourceMeanStep) like deltaT, so that a
+// restart weighs the density term as the uninterrupted run did.
+TEST(Restart, ContinuesTheSameRunWithStepAveraging)
+{
+    EXPECT_LT(restartMismatch("RestartStepAveraging", "0.03",
+                              "#includeEtc \"caseDicts/sphSchemes/impactPressure\"\n"
+                              "pressureSource { type mixed; densityWeight 0.1; "
+                              "nearSurface compressionOnly; stepAveraging 10; }"),
+              1e-9);
 }
 
 // A pressure solve that cannot converge (maxIter 1) stops the run with exit

@@ -21,15 +21,39 @@ using namespace isph;
 
 namespace
 {
-std::vector<scalar> sourceOf(const std::string& entry, const ParticleSet& p,
-                             const NeighbourList& nl, const SphModel& m, scalar dt)
+// The source an sphSchemes entry selects (over a density-threshold surface).
+std::unique_ptr<PressureSource> newSource(const std::string& entry, const SphModel& m)
 {
     const Dictionary d =
         Dictionary::readString("FoamFile { object sphSchemes; }\n" + entry, "system/sphSchemes");
     const DensityThresholdDetector surface(0.99, m.rho0);
+    return PressureSource::New(d, m, surface);
+}
+
+std::vector<scalar> sourceOf(const std::string& entry, const ParticleSet& p,
+                             const NeighbourList& nl, const SphModel& m, scalar dt)
+{
     std::vector<scalar> s;
-    PressureSource::New(d, m, surface)->compute(p, nl, m, dt, s);
+    newSource(entry, m)->compute(p, nl, m, dt, s);
     return s;
+}
+
+// n x n fluid particles of spacing dx centred on the origin, moving at
+// u = -c r, of density rho0 (1 + error).
+ParticleSet squareLattice(const SphModel& m, scalar dx, int n, scalar c, scalar error)
+{
+    ParticleSet p;
+    p.spacing = dx;
+    label id = 0;
+    for (int i = 0; i < n; ++i)
+        for (int j = 0; j < n; ++j)
+        {
+            Vector r = Vector::Zero();
+            r[0] = (i - 0.5 * (n - 1)) * dx;
+            r[1] = (j - 0.5 * (n - 1)) * dx;
+            p.add(r, ParticleType::fluid, id++, Vector(-c * r), 0, m.rho0 * (1 + error));
+        }
+    return p;
 }
 } // namespace
 
@@ -38,17 +62,7 @@ TEST(PressureSource, ErrorCompensatingWeighsEachTermByTheOther)
     ISPH_TWO_DIMENSIONAL_SCENE("a plane lattice of particles");
     const scalar dx = 0.02, c = 0.5, dt = 1e-3, error = 0.01;
     const SphModel m = isph::test::latticeModel(dx);
-    ParticleSet p;
-    p.spacing = dx;
-    label id = 0;
-    for (int i = 0; i < 20; ++i)
-        for (int j = 0; j < 20; ++j)
-        {
-            Vector r = Vector::Zero();
-            r[0] = (i - 9.5) * dx;
-            r[1] = (j - 9.5) * dx;
-            p.add(r, ParticleType::fluid, id++, Vector(-c * r), 0, m.rho0 * (1 + error));
-        }
+    ParticleSet p = squareLattice(m, dx, 20, c, error);
     NeighbourList nl;
     nl.build(p, m.kernel.radius());
     const std::vector<scalar> divergence =
@@ -86,34 +100,17 @@ TEST(PressureSource, StepAveragingKeepsTheDensityRelaxationRateAcrossAStepCut)
     ISPH_TWO_DIMENSIONAL_SCENE("a plane lattice of particles");
     const scalar dx = 0.02, error = 0.01, dt = 1e-3;
     const SphModel m = isph::test::latticeModel(dx);
-    ParticleSet p;
-    p.spacing = dx;
-    label id = 0;
-    for (int i = 0; i < 10; ++i)
-        for (int j = 0; j < 10; ++j)
-        {
-            Vector r = Vector::Zero();
-            r[0] = i * dx;
-            r[1] = j * dx;
-            p.add(r, ParticleType::fluid, id++, Vector::Zero(), 0, m.rho0 * (1 + error));
-        }
+    ParticleSet p = squareLattice(m, dx, 10, 0, error);
     NeighbourList nl;
     nl.build(p, m.kernel.radius());
-    const DensityThresholdDetector surface(0.99, m.rho0);
-    const auto source = [&](const std::string& entry)
-    {
-        const Dictionary d = Dictionary::readString("FoamFile { object sphSchemes; }\n" + entry,
-                                                    "system/sphSchemes");
-        return PressureSource::New(d, m, surface);
-    };
     const auto averaged =
-        source("pressureSource { type mixed; densityWeight 0.1; stepAveraging 10; }");
-    const auto perStep = source("pressureSource { type mixed; densityWeight 0.1; }");
+        newSource("pressureSource { type mixed; densityWeight 0.1; stepAveraging 10; }", m);
+    const auto perStep = newSource("pressureSource { type mixed; densityWeight 0.1; }", m);
     std::vector<scalar> s;
     const auto rate = [&](PressureSource& model, scalar step)
     {
         model.compute(p, nl, m, step, s);
-        return s[55] * step; // weight x error / step
+        return s[55] * step; // weight x error / step (particle 55 has a full support)
     };
     for (int k = 0; k < 30; ++k)
     {
@@ -129,7 +126,7 @@ TEST(PressureSource, StepAveragingKeepsTheDensityRelaxationRateAcrossAStepCut)
 
     try
     {
-        source("pressureSource { type mixed; stepAveraging 0.5; }");
+        newSource("pressureSource { type mixed; stepAveraging 0.5; }", m);
         ADD_FAILURE() << "stepAveraging 0.5 was accepted";
     }
     catch (const std::exception& e)

@@ -22,10 +22,11 @@ class DensityAndVelocitySource final : public PressureSource
 public:
     DensityAndVelocitySource(scalar densityWeight, bool divergence, bool compressionOnly,
                              const FreeSurfaceDetector& surface, bool errorCompensating = false,
-                             scalar stepAveraging = 0)
+                             scalar stepAveraging = 0, scalar divergenceWeight = 1)
         : weight_(densityWeight), divergence_(divergence), compressionOnly_(compressionOnly),
           errorCompensating_(errorCompensating), holdSparseInterior_(surface.keepsSparseInterior()),
-          floorError_(surface.densityRatio() - 1), stepAveraging_(stepAveraging)
+          floorError_(surface.densityRatio() - 1), stepAveraging_(stepAveraging),
+          divergenceWeight_(divergenceWeight)
     {
     }
 
@@ -84,8 +85,9 @@ public:
                             (1 + std::abs(densityError) / model.rho0) * rate / (dt * dt);
             }
             else
-                source[a] = weight * densityError * sourceScale -
-                            (divergence_ ? divergence / (p.density[a] * dt) : 0);
+                source[a] =
+                    weight * densityError * sourceScale -
+                    (divergence_ ? divergenceWeight_ * divergence / (p.density[a] * dt) : 0);
         }
     }
 
@@ -133,6 +135,23 @@ private:
     bool holdSparseInterior_;
     scalar floorError_; // beta - 1
     scalar stepAveraging_;
+    // divergenceWeight (PressureSource.hpp says why).  Measured on
+    // tutorials/damBreak at spacing 0.005 (80 000 fluid particles) with
+    // impactPressure, restarted from its state at t = 0.268 s with each
+    // variant, two threads: the back-wall bed probe's largest second
+    // difference from step to step (Pa; rho g a = 9810) over 0.285-0.29 s
+    // and 0.295-0.30 s, or the time the energy guard stopped the run:
+    //   densityWeight 0.1 (the preset's), divergenceWeight 1: 3.9e6, 0.2874 s
+    //   the same at maxCo 0.1 / 0.3: stopped at 0.2876 / 0.2886 s
+    //   densityWeight 0.05: stopped at 0.2946 s
+    //   densityWeight 0.02: 1 956 / 24 472, ran to 0.32 s
+    //   velocityDivergence: 1 831 / 20 340, ran to 0.32 s
+    //   densityWeight 0.1, divergenceWeight 0.9: 426 / 2 499, ran to 0.32 s
+    //   densityWeight 0.1, divergenceWeight 0.8: 114 / 176, ran to 0.32 s
+    // Not cured by: no shifting (stopped at 0.2803 s), the symmetric surface
+    // gradient (0.2923 s), SPS (0.2870 s), the density error averaged over
+    // the kernel (0.2882 s).
+    scalar divergenceWeight_;
     mutable scalar meanStep_ = 0; // the state of stepWeight
 };
 
@@ -177,8 +196,11 @@ const SourceTable& sourceTable()
               const scalar averaging = c.get<double>("stepAveraging", 0.0);
               c.require(averaging == 0 || (averaging >= 1 && averaging <= 1e6), "stepAveraging",
                         "0 (the weight per step) or a number of steps in [1, 1e6]", averaging);
+              const scalar divergenceWeight = c.get<double>("divergenceWeight", 1.0);
+              c.require(divergenceWeight > 0 && divergenceWeight <= 1, "divergenceWeight",
+                        "a value in (0, 1]", divergenceWeight);
               return std::make_unique<DensityAndVelocitySource>(
-                  weight, true, readCompressionOnly(c), s, false, averaging);
+                  weight, true, readCompressionOnly(c), s, false, averaging, divergenceWeight);
           }}});
     return table;
 }

@@ -11,8 +11,10 @@
 //       s_a = -div(u*)_a / dt
 //     the divergence-free source (Cummins & Rudman 1999; Lind et al. 2012):
 //     smooth, but density errors are not corrected (see DensityCorrection);
-//   mixed { densityWeight 0.05; nearSurface full; stepAveraging 0; }
-//       s_a = densityWeight (rho*_a - rho0) / (rho0 dt^2) - div(u*)_a / dt,
+//   mixed { densityWeight 0.05; divergenceWeight 1; nearSurface full;
+//           stepAveraging 0; }
+//       s_a = densityWeight (rho*_a - rho0) / (rho0 dt^2)
+//             - divergenceWeight div(u*)_a / dt,
 //       rho_a div(u*)_a = sum_b m (u*_b - u*_a).grad W_ab
 //     the velocity divergence keeps the field smooth and the small density
 //     term keeps the density from drifting (its 1/dt^2 alone grows stiffer
@@ -24,6 +26,22 @@
 //     pressure ring (the dam break's back-wall bed probe, damBreak.sh
 //     bedProbe; measured in PressureSource.cpp).  The mean is carried in the
 //     written files (pressureSourceMeanStep), so a restart goes on with it.
+//     divergenceWeight (default 1; in (0, 1]): 1 - densityWeight blends the
+//     two sources, whose density term is then, to first order in dt, the
+//     error at the start of the step (rho*_a - dt rho_a div u*_a).  Why it
+//     matters: let k be how much more the divergence responds to the
+//     pressure (the divergence of the pressure gradient the correction
+//     applies) than the equation's Laplacian assumes, for one mode.  With
+//     D = dt div u and e the density error of that mode, a step does
+//       D' = (1 - k divergenceWeight) D - k densityWeight (e + D),
+//       e' = e + (D + D') / 2          (the trapezoidal position update),
+//     whose root -1 is at k (densityWeight + divergenceWeight) = 2: beyond
+//     it the mode's pressure alternates from step to step and grows, at any
+//     step size.  k is near 1 on a regular lattice; in the dam break refined
+//     to dx = a/200 the bed's shear layer turns into rows sliding over each
+//     other, and there some mode reaches k = 1.9-2: with densityWeight 0.1
+//     and 0.05 (divergenceWeight 1) the energy guard stopped the run, 0.02,
+//     0 and divergenceWeight 0.9 ran on (PressureSource.cpp).
 //   errorCompensating { nearSurface full; }
 //       s_a = |dt div(u*)_a| (rho*_a - rho0) / (rho0 dt^2)
 //             - (1 + |rho*_a - rho0| / rho0) div(u*)_a / dt

@@ -134,3 +134,48 @@ TEST(PressureSource, StepAveragingKeepsTheDensityRelaxationRateAcrossAStepCut)
         EXPECT_NE(std::string(e.what()).find("stepAveraging"), std::string::npos) << e.what();
     }
 }
+
+// mixed with divergenceWeight: only the divergence term is scaled, so that
+// with densityWeight w and divergenceWeight 1 - w the source blends the
+// divergence-free and the density-invariant ones (the lattice squeezed and
+// 1 % dense, as above).  A weight outside (0, 1] is refused by name.
+TEST(PressureSource, DivergenceWeightScalesTheDivergenceTermOnly)
+{
+    ISPH_TWO_DIMENSIONAL_SCENE("a plane lattice of particles");
+    const scalar dx = 0.02, c = 0.5, dt = 1e-3, error = 0.01;
+    const SphModel m = isph::test::latticeModel(dx);
+    ParticleSet p = squareLattice(m, dx, 20, c, error);
+    NeighbourList nl;
+    nl.build(p, m.kernel.radius());
+    const std::vector<scalar> divergence =
+        sourceOf("pressureSource { type velocityDivergence; }", p, nl, m, dt);
+    const std::vector<scalar> blended = sourceOf(
+        "pressureSource { type mixed; densityWeight 0.1; divergenceWeight 0.9; }", p, nl, m, dt);
+    int checked = 0;
+    for (std::size_t a = 0; a < p.size(); ++a)
+    {
+        if (p.position[a].norm() > 0.1)
+            continue;
+        const scalar expected = 0.1 * error / (dt * dt) + 0.9 * divergence[a];
+        EXPECT_NEAR(blended[a], expected, 1e-9 * std::abs(expected));
+        // divergenceWeight 1 would differ by 0.1 div: a tenth of the source
+        EXPECT_GT(std::abs(0.1 * divergence[a]), 0.05 * std::abs(expected));
+        ++checked;
+    }
+    EXPECT_GT(checked, 20);
+
+    for (const char* bad : {"0", "1.5"})
+    {
+        try
+        {
+            newSource(std::string("pressureSource { type mixed; divergenceWeight ") + bad + "; }",
+                      m);
+            ADD_FAILURE() << "divergenceWeight " << bad << " was accepted";
+        }
+        catch (const std::exception& e)
+        {
+            EXPECT_NE(std::string(e.what()).find("divergenceWeight"), std::string::npos)
+                << e.what();
+        }
+    }
+}

@@ -82,7 +82,7 @@ TEST(SphSchemes, EachModelReadsItsOwnCoefficients)
     EXPECT_EQ(summaryOf(s, "freeSurface"),
               "densityAndDivergence (densityRatio 0.99, positionDivergence 1.2, gapDensityRatio 0, "
               "walls density)");
-    EXPECT_EQ(summaryOf(s, "pressureSource"), "mixed (densityWeight 0.1, stepAveraging 0, nearSurface full)");
+    EXPECT_EQ(summaryOf(s, "pressureSource"), "mixed (densityWeight 0.1, stepAveraging 0, divergenceWeight 1, nearSurface full)");
     EXPECT_EQ(summaryOf(s, "shifting"), "fickian (coefficient 0.02, maxShift 0.2)");
     EXPECT_EQ(summaryOf(s, "wallCollision"), "minimumDistance (minDistance 0.75, direction line)");
     EXPECT_EQ(s.wallShear, WallShear::slip);
@@ -201,7 +201,7 @@ TEST(SphSchemes, PresetsSelectWhatTheySay)
 
     const SphSchemes still = preset("stillWater");
     EXPECT_EQ(summaryOf(still, "pressureSource"),
-              "mixed (densityWeight 0.05, stepAveraging 0, nearSurface compressionOnly)");
+              "mixed (densityWeight 0.05, stepAveraging 0, divergenceWeight 1, nearSurface compressionOnly)");
     EXPECT_EQ(summaryOf(still, "surfacePressureGradient"), "corrected (particles surface)");
     EXPECT_EQ(summaryOf(still, "freeSurface"),
               "densityThreshold (densityRatio 0.98, walls density)");
@@ -225,7 +225,7 @@ TEST(SphSchemes, EntriesAfterAPresetOverrideIt)
                                      "pressureSource { type mixed; }\n"),
                          isph::test::latticeModel());
     EXPECT_EQ(summaryOf(merged, "shifting"), "fickian (coefficient 0.02, maxShift 0.2)");
-    EXPECT_EQ(summaryOf(merged, "pressureSource"), "mixed (densityWeight 0.05, stepAveraging 0, nearSurface full)");
+    EXPECT_EQ(summaryOf(merged, "pressureSource"), "mixed (densityWeight 0.05, stepAveraging 0, divergenceWeight 1, nearSurface full)");
 }
 
 TEST(SphSchemes, MissingPresetNamesTheFoldersSearchedAndWhatIsThere)

@@ -84,7 +84,7 @@ double sumOfMagnitudes(const std::vector<Row>& rows, const std::string& name)
 }
 } // namespace
 
-// The coarse dam break (dx = 0.05, impactFlow: Fickian shifting and the
+// The coarse dam break (dx = 0.05, impactPressure: Fickian shifting and the
 // wall collision, nu = 1e-3 on a no-slip bed) with the SPS model, to
 // t = 0.4 s, a budget on the box 1.1 < x < 2, y < 0.5 the surge runs
 // through (particles enter and leave it: the flux matters).  Asserted:

@@ -7,7 +7,8 @@
 // tutorials now name presets, and this test holds the two to the same
 // numbers.  damBreak.csv was written again when densityAndDivergence began
 // to count the solid's part of div r at threshold / dim (its presets'
-// particles at a wall's water line: src/dynamics/FreeSurfaceDetector.hpp).
+// particles at a wall's water line: src/dynamics/FreeSurfaceDetector.hpp),
+// and again when the dam break moved from impactFlow to impactPressure.
 //
 // Compared: every fifth fluid particle (by id) of the last state (38-49
 // steps), its position, velocity and pressure.  Tolerance: 1e-6 dx in
@@ -16,8 +17,8 @@
 // threads instead of one (sums in another order) differs from the reference
 // by at most 5e-9 dx and 2e-7 rho g L (the dam break).  A change of the
 // discretisation is far above it: a coefficient moved by 1% (the dam
-// break's shifting coefficient 0.05 -> 0.0505, the tank's source weight
-// 0.05 -> 0.0505) moves positions by 6e-5 dx and pressures by 4-5e-5 rho g L
+// break's source density weight 0.1 -> 0.101, the tank's 0.05 -> 0.0505)
+// moves positions by 4e-5 and 6e-5 dx and pressures by 2e-5 and 4e-5 rho g L
 // (the *IsSensitive* tests below assert more than 1e-5).
 #include "CaseRunner.hpp"
 
@@ -167,10 +168,9 @@ TEST(SchemeRegression, SolitaryWaveRunupMatchesTheReference)
     checkStretch({"solitaryWaveRunup", "0.04", 0.21});
 }
 
-TEST(SchemeRegression, DamBreakIsSensitiveToTheShiftingCoefficient)
+TEST(SchemeRegression, DamBreakIsSensitiveToTheSourcesDensityWeight)
 {
-    checkSensitive(
-        {"damBreak", "0.03", 1.0, "shifting { type fickian; coefficient 0.0505; maxShift 0.2; }"});
+    checkSensitive({"damBreak", "0.03", 1.0, "pressureSource { densityWeight 0.101; }"});
 }
 
 TEST(SchemeRegression, HydrostaticTankIsSensitiveToTheSourcesDensityWeight)

@@ -52,7 +52,7 @@ if ! "$cmake" --install "$build" --prefix "$prefix" >"$scratch/log.install" 2>&1
 fi
 for f in bin/isphFoam bin/particleSetup bin/sampleLeadingEdge bin/dynamicPressure \
          bin/sampleSurface bin/particlesToCsv bin/sampleRunup \
-         etc/bashrc etc/RunFunctions etc/caseDicts/sphSchemes/impactFlow \
+         etc/bashrc etc/RunFunctions etc/caseDicts/sphSchemes/impactPressure \
          tutorials/damBreak/Allrun tutorials/damBreak/Allclean tutorials/damBreak/README.md \
          tutorials/damBreak/system/controlDict tutorials/damBreak/constant/g \
          tutorials/damBreak/plot/leadingEdge.gp tutorials/damBreak/validation \

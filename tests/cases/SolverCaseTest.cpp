@@ -164,8 +164,9 @@ TEST(Restart, ContinuesTheSameRunWithTheDensityChangeLimit)
 // restart weighs the density term as the uninterrupted run did.
 TEST(Restart, ContinuesTheSameRunWithStepAveraging)
 {
+    // The tutorial's impactPressure sets stepAveraging 10; the entry keeps
+    // the test's subject explicit should the preset change.
     EXPECT_LT(restartMismatch("RestartStepAveraging", "0.03",
-                              "#includeEtc \"caseDicts/sphSchemes/impactPressure\"\n"
                               "pressureSource { type mixed; densityWeight 0.1; "
                               "nearSurface compressionOnly; stepAveraging 10; }"),
               1e-9);

@@ -55,38 +55,59 @@ ParticleSet squareLattice(const SphModel& m, scalar dx, int n, scalar c, scalar 
         }
     return p;
 }
+
+// The squeezed lattice of the tests below: 20 x 20 particles moving at
+// u = -c r (div u = -2c) and 1 % denser than rho0, with its neighbour list.
+struct SqueezedLattice
+{
+    static constexpr scalar dx = 0.02, c = 0.5, dt = 1e-3, error = 0.01;
+    SphModel m = isph::test::latticeModel(dx);
+    ParticleSet p = squareLattice(m, dx, 20, c, error);
+    NeighbourList nl;
+    SqueezedLattice() { nl.build(p, m.kernel.radius()); }
+    std::vector<scalar> source(const std::string& entry) const
+    {
+        return sourceOf(entry, p, nl, m, dt);
+    }
+    // Calls f(a) for each particle with a full support; returns how many.
+    template <class F> int forFullSupport(F f) const
+    {
+        int n = 0;
+        for (std::size_t a = 0; a < p.size(); ++a)
+            if (p.position[a].norm() <= 0.1)
+            {
+                f(a);
+                ++n;
+            }
+        return n;
+    }
+};
 } // namespace
 
 TEST(PressureSource, ErrorCompensatingWeighsEachTermByTheOther)
 {
     ISPH_TWO_DIMENSIONAL_SCENE("a plane lattice of particles");
-    const scalar dx = 0.02, c = 0.5, dt = 1e-3, error = 0.01;
-    const SphModel m = isph::test::latticeModel(dx);
-    ParticleSet p = squareLattice(m, dx, 20, c, error);
-    NeighbourList nl;
-    nl.build(p, m.kernel.radius());
+    SqueezedLattice l;
+    const scalar c = l.c, dt = l.dt, error = l.error;
     const std::vector<scalar> divergence =
-        sourceOf("pressureSource { type velocityDivergence; }", p, nl, m, dt); // -div u* / dt
-    const std::vector<scalar> ecs =
-        sourceOf("pressureSource { type errorCompensating; }", p, nl, m, dt);
-    int checked = 0;
-    for (std::size_t a = 0; a < p.size(); ++a)
-    {
-        if (p.position[a].norm() > 0.1)
-            continue;                                      // a full support
-        const scalar rate = -divergence[a] * dt * dt;      // dt div u*
-        EXPECT_NEAR(rate, -2 * c * dt, 0.02 * 2 * c * dt); // the squeeze, div u = -2c
-        const scalar expected = std::abs(rate) * error / (dt * dt) - (1 + error) * rate / (dt * dt);
-        EXPECT_NEAR(ecs[a], expected, 1e-9 * std::abs(expected));
-        ++checked;
-    }
+        l.source("pressureSource { type velocityDivergence; }"); // -div u* / dt
+    const std::vector<scalar> ecs = l.source("pressureSource { type errorCompensating; }");
+    const int checked = l.forFullSupport(
+        [&](std::size_t a)
+        {
+            const scalar rate = -divergence[a] * dt * dt;      // dt div u*
+            EXPECT_NEAR(rate, -2 * c * dt, 0.02 * 2 * c * dt); // the squeeze, div u = -2c
+            const scalar expected =
+                std::abs(rate) * error / (dt * dt) - (1 + error) * rate / (dt * dt);
+            EXPECT_NEAR(ecs[a], expected, 1e-9 * std::abs(expected));
+        });
     EXPECT_GT(checked, 20);
 
-    for (Vector& u : p.velocity)
+    for (Vector& u : l.p.velocity)
         u = Vector::Zero();
-    for (const scalar s : sourceOf("pressureSource { type errorCompensating; }", p, nl, m, dt))
+    for (const scalar s : l.source("pressureSource { type errorCompensating; }"))
         EXPECT_EQ(s, 0);
-    const std::vector<scalar> mixed = sourceOf("pressureSource { type mixed; }", p, nl, m, dt);
+    const std::vector<scalar> mixed = l.source("pressureSource { type mixed; }");
     EXPECT_NEAR(mixed[0], 0.05 * error / (dt * dt), 1e-9 / (dt * dt));
 }
 
@@ -142,26 +163,20 @@ TEST(PressureSource, StepAveragingKeepsTheDensityRelaxationRateAcrossAStepCut)
 TEST(PressureSource, DivergenceWeightScalesTheDivergenceTermOnly)
 {
     ISPH_TWO_DIMENSIONAL_SCENE("a plane lattice of particles");
-    const scalar dx = 0.02, c = 0.5, dt = 1e-3, error = 0.01;
-    const SphModel m = isph::test::latticeModel(dx);
-    ParticleSet p = squareLattice(m, dx, 20, c, error);
-    NeighbourList nl;
-    nl.build(p, m.kernel.radius());
-    const std::vector<scalar> divergence =
-        sourceOf("pressureSource { type velocityDivergence; }", p, nl, m, dt);
-    const std::vector<scalar> blended = sourceOf(
-        "pressureSource { type mixed; densityWeight 0.1; divergenceWeight 0.9; }", p, nl, m, dt);
-    int checked = 0;
-    for (std::size_t a = 0; a < p.size(); ++a)
-    {
-        if (p.position[a].norm() > 0.1)
-            continue;
-        const scalar expected = 0.1 * error / (dt * dt) + 0.9 * divergence[a];
-        EXPECT_NEAR(blended[a], expected, 1e-9 * std::abs(expected));
-        // divergenceWeight 1 would differ by 0.1 div: a tenth of the source
-        EXPECT_GT(std::abs(0.1 * divergence[a]), 0.05 * std::abs(expected));
-        ++checked;
-    }
+    const SqueezedLattice l;
+    const scalar dt = l.dt, error = l.error;
+    const SphModel& m = l.m;
+    const std::vector<scalar> divergence = l.source("pressureSource { type velocityDivergence; }");
+    const std::vector<scalar> blended =
+        l.source("pressureSource { type mixed; densityWeight 0.1; divergenceWeight 0.9; }");
+    const int checked = l.forFullSupport(
+        [&](std::size_t a)
+        {
+            const scalar expected = 0.1 * error / (dt * dt) + 0.9 * divergence[a];
+            EXPECT_NEAR(blended[a], expected, 1e-9 * std::abs(expected));
+            // divergenceWeight 1 would differ by 0.1 div: a tenth of the source
+            EXPECT_GT(std::abs(0.1 * divergence[a]), 0.05 * std::abs(expected));
+        });
     EXPECT_GT(checked, 20);
 
     for (const char* bad : {"0", "1.5"})

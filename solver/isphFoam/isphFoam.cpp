@@ -118,6 +118,10 @@ int isph::programMain(int argc, char* argv[])
                 context.domain = std::make_pair(settings.domain->min, settings.domain->max);
             context.viscosity = settings.viscosity;
             context.wallShear = settings.schemes.wallShear;
+            if (const auto which = settings.schemes.surfacePressureGradient->corrected())
+                context.correctedGradient = *which == CorrectedParticles::surface
+                                                ? CorrectedGradient::surfaceParticles
+                                                : CorrectedGradient::all;
             const auto functions =
                 readFunctionObjects(Dictionary::readFile(caseDir / "system/controlDict"), context);
             for (const auto& f : functions)

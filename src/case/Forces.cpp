@@ -386,6 +386,8 @@ Forces::Forces(const std::string& name, const Dictionary& dict, const FunctionOb
     sampler_ =
         std::make_unique<WallForceSampler>(c.startParticles, selection.weight, c.model.kernel);
     terms_.mass = c.model.mass;
+    terms_.rho0 = c.model.rho0;
+    terms_.corrected = c.correctedGradient;
     terms_.eta2 = c.model.eta2();
     terms_.wall = viscousTerm(c.wallShear.kind);
     terms_.frictionCoefficient = c.wallShear.frictionCoefficient;

@@ -12,6 +12,7 @@
 #include "core/Types.hpp"
 #include "dynamics/Viscosity.hpp"
 #include "dynamics/ViscousAcceleration.hpp"
+#include "postProcessing/WallForces.hpp"
 
 #include <filesystem>
 #include <functional>
@@ -45,6 +46,9 @@ struct FunctionObjectContext
     // and the walls' part in it (sphSchemes wallShear).
     Viscosity viscosity{};
     WallShearModel wallShear{};
+    // The fluid particles whose pressure gradient the scheme corrects
+    // (sphSchemes surfacePressureGradient): forces' pairs follow it.
+    CorrectedGradient correctedGradient = CorrectedGradient::none;
 };
 
 class FunctionObject

@@ -32,7 +32,7 @@
 //       P only what their neighbours and the ghosts give.
 //       Measured (docs/stillWaterTank.md, docs/pressure.md; no preset uses
 //       it): it holds the still tank's pressure level (side-wall force
-//       0.9993 of rho g H^2 / 2, zero: 0.957) but moves the tank more
+//       0.9988 of rho g H^2 / 2, zero: 0.957) but moves the tank more
 //       (max |u| 1.41 % of sqrt(gH) to 2 s, zero: 1.05 %), and the impact's
 //       noise is 3-12 times impactPressure's.  With surfaceSource none the
 //       impact's plateau (0.140 / 0.087 / 0.095 at P1 / P3 / P4) and noise

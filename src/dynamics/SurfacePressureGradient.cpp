@@ -101,6 +101,7 @@ public:
     {
         correctSurfacePressureGradient(p, nl, model, gradPOverRho, which_);
     }
+    std::optional<CorrectedParticles> corrected() const override { return which_; }
 
 private:
     CorrectedParticles which_;

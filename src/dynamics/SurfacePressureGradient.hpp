@@ -53,6 +53,7 @@
 #include "core/Types.hpp"
 
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -100,6 +101,9 @@ public:
     // treats the surface otherwise.
     virtual void apply(const ParticleSet& particles, const NeighbourList& neighbours,
                        const SphModel& model, std::vector<Vector>& gradPOverRho) const = 0;
+
+    // Which fluid particles it gives the corrected form (none: symmetric).
+    virtual std::optional<CorrectedParticles> corrected() const { return std::nullopt; }
 
     // The treatment sphSchemes.surfacePressureGradient names (symmetric when absent).
     static std::unique_ptr<SurfacePressureGradient> New(const Dictionary& sphSchemes,

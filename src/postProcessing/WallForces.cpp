@@ -3,6 +3,7 @@
 #include "core/FatalError.hpp"
 #include "particles/ParticleSet.hpp"
 
+#include <Eigen/LU>
 #include <omp.h>
 
 #include <algorithm>
@@ -85,7 +86,7 @@ WallForce WallForceSampler::sample(const ParticleSet& p, const WallForceTerms& t
         return out;
     // The solid particles' present pressure and density, by slot.
     const std::size_t slots = position_.size();
-    std::vector<scalar> pOverRho2(slots, 0), density(slots, 1);
+    std::vector<scalar> pOverRho2(slots, 0), density(slots, 1), pressure(slots, 0);
     for (std::size_t i = 0; i < p.size(); ++i)
     {
         if (isFluid(p.type[i]))
@@ -97,10 +98,78 @@ WallForce WallForceSampler::sample(const ParticleSet& p, const WallForceTerms& t
         const auto slot = static_cast<std::size_t>(slotOfId_[static_cast<std::size_t>(id)]);
         density[slot] = p.density[i];
         pOverRho2[slot] = p.pressure[i] / (p.density[i] * p.density[i]);
+        pressure[slot] = p.pressure[i];
+    }
+
+    // With a corrected gradient: the solid particles a dry wall (left out
+    // of K_a), and the fluid sorted by cell for K_a's fluid neighbours.
+    const bool corrected = terms.corrected != CorrectedGradient::none;
+    std::vector<std::uint8_t> dry(corrected ? slots : 0, 0);
+    std::vector<std::size_t> fluid, fluidOrder, fluidCellStart;
+    CellGrid fluidGrid;
+    if (corrected)
+    {
+        for (std::size_t i = 0; i < p.size(); ++i)
+        {
+            if (isFluid(p.type[i]))
+            {
+                fluid.push_back(i);
+                continue;
+            }
+            const label id = p.id[i];
+            if (id >= 0 && static_cast<std::size_t>(id) < slotOfId_.size() &&
+                slotOfId_[static_cast<std::size_t>(id)] >= 0)
+                dry[static_cast<std::size_t>(slotOfId_[static_cast<std::size_t>(id)])] =
+                    p.freeSurface[i] && p.pressure[i] <= 0;
+        }
+        std::vector<Vector> fluidPosition(fluid.size());
+        for (std::size_t k = 0; k < fluid.size(); ++k)
+            fluidPosition[k] = p.position[fluid[k]];
+        if (!fluid.empty())
+        {
+            fluidGrid.fit(fluidPosition, kernel_.radius());
+            fluidGrid.sortByCell(fluidPosition, fluidOrder, fluidCellStart);
+        }
     }
 
     const scalar m = terms.mass;
     const scalar r2max = kernel_.radius() * kernel_.radius();
+    // L_a of the corrected particle a (the identity where K_a is too
+    // sparse to invert, as the solver keeps the uncorrected form there).
+    const auto correction = [&](std::size_t a, const std::array<long, dim>& solidCell)
+    {
+        using Matrix = Eigen::Matrix<scalar, dim, dim>;
+        Matrix K = Matrix::Zero();
+        const Vector& ra = p.position[a];
+        const auto add = [&](const Vector& rab, scalar rhoB)
+        {
+            const scalar r2 = rab.squaredNorm();
+            if (r2 >= r2max || r2 == 0)
+                return;
+            K -= (m / rhoB * kernel_.gradientFactor(std::sqrt(r2))) * rab * rab.transpose();
+        };
+        fluidGrid.forEachCellAround(fluidGrid.cellCoordinates(ra), fluidCellStart,
+                                    [&](std::size_t first, std::size_t last)
+                                    {
+                                        for (std::size_t q = first; q < last; ++q)
+                                        {
+                                            const std::size_t b = fluid[fluidOrder[q]];
+                                            add(ra - p.position[b], p.density[b]);
+                                        }
+                                    });
+        grid_.forEachCellAround(solidCell, cellStart_,
+                                [&](std::size_t first, std::size_t last)
+                                {
+                                    for (std::size_t q = first; q < last; ++q)
+                                    {
+                                        const std::size_t s = order_[q];
+                                        if (!dry[s])
+                                            add(ra - position_[s], density[s]);
+                                    }
+                                });
+        // The solver's threshold (SurfacePressureGradient.cpp).
+        return std::abs(K.determinant()) > 0.05 ? Matrix(K.inverse()) : Matrix(Matrix::Identity());
+    };
     const bool noSlip = terms.wall == WallViscousTerm::noSlip && terms.nu > 0;
     const bool lawOfTheWall = terms.wall == WallViscousTerm::wallFunction && terms.nu > 0;
     const bool friction =
@@ -135,6 +204,11 @@ WallForce WallForceSampler::sample(const ParticleSet& p, const WallForceTerms& t
             if (!friction && grid_.inside(c) && !selectedNear_[grid_.linearIndex(c)])
                 continue;
             const scalar pa = p.pressure[a] / (p.density[a] * p.density[a]);
+            const bool correctedA =
+                terms.corrected == CorrectedGradient::all ||
+                (terms.corrected == CorrectedGradient::surfaceParticles && p.freeSurface[a]);
+            const Eigen::Matrix<scalar, dim, dim> L =
+                correctedA ? correction(a, c) : Eigen::Matrix<scalar, dim, dim>::Identity();
             scalar nearest2 = reach2;
             std::size_t nearest = slots;
             Vector normal = Vector::Zero();
@@ -160,8 +234,13 @@ WallForce WallForceSampler::sample(const ParticleSet& p, const WallForceTerms& t
                         WallForce& sum = sums[share_[s] - 1];
                         const scalar r = std::sqrt(r2);
                         const scalar dWdr = kernel_.dWdr(r);
-                        sum.pressure +=
-                            (m * m * (pa + pOverRho2[s]) * kernel_.gradientFactor(r)) * ras;
+                        if (!correctedA)
+                            sum.pressure +=
+                                (m * m * (pa + pOverRho2[s]) * kernel_.gradientFactor(r)) * ras;
+                        else if (!dry[s])
+                            sum.pressure += (m * m / density[s] * (p.pressure[a] + pressure[s]) /
+                                             terms.rho0 * kernel_.gradientFactor(r)) *
+                                            (L * ras);
                         if (noSlip)
                             sum.viscous -= (viscousFactor * dWdr * r /
                                             ((p.density[a] + density[s]) * (r2 + terms.eta2))) *

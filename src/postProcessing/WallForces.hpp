@@ -29,6 +29,24 @@
 //  P is 0; it is not pairwise, so there the walls' sum and the fluid's
 //  balance part: the still tank's bed carries 98% of the water's weight.)
 //
+//  Where the scheme corrects a fluid particle's gradient (the corrected
+//  difference form, K_a^-1 sum_b V_b (P_b - P_a) grad W_ab / rho0), its pairs
+//  with the wall take that gradient's part of them,
+//      m (m / rho_s) (P_a + P_s) / rho0  L_a grad_a W_as,   L_a = K_a^-1,
+//  K_a as the solver forms it (every neighbour but a dry wall at P <= 0).
+//  Why: with a support that the wall and dummy particles complete, sum_b
+//  V_b grad W_ab vanishes, so the difference form equals the (P_a + P_b)
+//  form, which is a sum of pairs; its wall pairs are what the corrected
+//  particle receives from the wall.  L_a takes the lattice factor kappa
+//  away, as the corrected gradient takes it from the pressure field: the
+//  still tank held by the corrected gradient everywhere has the exact
+//  hydrostatic field, on which the symmetric pairs read kappa = 0.987 of
+//  its force and these 1.000 (tests/unit/ForcesTest.cpp).  Where the support
+//  is cut (next to the surface or a dry wall) the two forms differ by
+//  2 P_a L_a sum_b V_b grad W_ab, which has no pairs; it is left out, and
+//  the free-surface particles, the one place the support is cut far, have
+//  P_a = 0 (or the hydrostatic offset's rho g dx / 2).
+//
 //  viscous: the laminar term of the prediction
 //  (dynamics/ViscousAcceleration.hpp, eq. 14, wall particles at u = 0):
 //      F_v = -sum_a sum_s m 4 m nu r_as.grad W_as / ((rho_a + rho_s)(r_as^2 + eta^2)) u_a
@@ -79,6 +97,18 @@ enum class WallViscousTerm
     wallFunction
 };
 
+// Which fluid particles' pressure gradient the solver corrects with the
+// kernel-gradient correction L_a (dynamics/SurfacePressureGradient.hpp):
+// none, the free-surface ones, or every one (for the walls' force, whose
+// pairs all have a solid particle in the support, the surfaceAndWalls
+// choice is every one).
+enum class CorrectedGradient
+{
+    none,
+    surfaceParticles,
+    all
+};
+
 struct WallForceTerms
 {
     scalar mass = 0;
@@ -88,6 +118,8 @@ struct WallForceTerms
     scalar frictionCoefficient = 0; // cf, with WallViscousTerm::friction
     scalar spacing = 0;             // dx, with WallViscousTerm::friction and wallFunction
     LawOfTheWall law{};             // with WallViscousTerm::wallFunction (nu: the fluid's)
+    CorrectedGradient corrected = CorrectedGradient::none;
+    scalar rho0 = 0; // the reference density, with a corrected gradient
 };
 
 using WallForceWeight = Eigen::Matrix<scalar, dim, dim>;

@@ -58,8 +58,8 @@ double rightWallForce(const ScratchCase& c)
 }
 } // namespace
 
-// The tutorial as it stands (the stillWater preset): measured 1173.1 N/m,
-// 0.9567 rho g H^2 / 2, 4.3% low.  The gap is the free-surface condition:
+// The tutorial as it stands (the stillWater preset): measured 0.9569
+// rho g H^2 / 2 (docs/stillWaterTank.md), 4.3% low.  The gap is the free-surface condition:
 // freeSurfacePressure zero puts P = 0 on the top row of particles, which
 // sits dx/2 = 0.01 m below the water's surface y = H, so the whole pressure
 // field is rho g dx/2 low and the force (H - dx/2)^2 / H^2 = 0.960 of the
@@ -78,13 +78,31 @@ TEST(HydrostaticTankForceTarget, SideWallWithinOnePercentOfRhoGHSquaredOverTwo)
 
 // The same tank with the surface particles' pressure that of the water
 // above them (freeSurfacePressure hydrostaticOffset, depth 0.5 dx: the
-// surface half a spacing above the top row): measured 1227.7 N/m, 1.0012
-// rho g H^2 / 2.
+// surface half a spacing above the top row): measured 1.0010 rho g H^2 / 2.
 TEST(HydrostaticTankForce, SideWallWithinOnePercentWithTheSurfacePressureAtTheSurface)
 {
     ScratchCase c("hydrostaticTank", "HydrostaticTankForce");
     std::ofstream(c.dir() / "system/sphSchemes", std::ios::app)
         << "\nfreeSurfacePressure { type hydrostaticOffset; depth 0.5; }\n";
+    const double exact = rho * g * H * H / 2;
+    const double force = rightWallForce(c);
+    EXPECT_NEAR(force / exact, 1.0, 0.01) << "right wall " << force << " N/m";
+}
+
+// The offset with the corrected gradient on every fluid particle
+// (surfacePressureGradient corrected, particles all), which holds the tank
+// still (docs/stillWaterTank.md): the pressure field is then the exact
+// hydrostatic one, the symmetric pairs would read kappa = 0.987 of its
+// force, and the forces function object takes each corrected particle's
+// pairs with its L_a (postProcessing/WallForces.hpp): measured 0.9916 of
+// rho g H^2 / 2 (0.9847 with the symmetric pairs; the lattice's volume
+// dx^2 / S0 leaves 0.995, tests/unit/ForcesTest.cpp).
+TEST(HydrostaticTankForce, SideWallWithinOnePercentWithTheCorrectedGradientEverywhere)
+{
+    ScratchCase c("hydrostaticTank", "HydrostaticTankForceCorrected");
+    std::ofstream(c.dir() / "system/sphSchemes", std::ios::app)
+        << "\nfreeSurfacePressure { type hydrostaticOffset; depth 0.5; }\n"
+           "surfacePressureGradient { type corrected; particles all; }\n";
     const double exact = rho * g * H * H / 2;
     const double force = rightWallForce(c);
     EXPECT_NEAR(force / exact, 1.0, 0.01) << "right wall " << force << " N/m";

@@ -18,6 +18,7 @@
 
 #include <cmath>
 #include <fstream>
+#include <map>
 #include <sstream>
 
 using namespace isph;
@@ -182,6 +183,73 @@ TEST(Forces, ExactHydrostaticPressureGivesRhoGHSquaredOverTwoOnTheSideWall)
                           "       viscous_x       viscous_y"),
               std::string::npos)
         << header;
+}
+
+// The lattice's kernel sum S0 = dx^2 sum_b W(r_b) over a full lattice
+// (1.0051 for Wendland C2 with h = 1.5 dx): the particle's volume m / rho0
+// is dx^2 / S0, the mass making the density sum exact.
+scalar latticeKernelSum(const SmoothingKernel& kernel, scalar dx)
+{
+    scalar sumW = 0;
+    const int n = static_cast<int>(std::ceil(kernel.radius() / dx)) + 1;
+    for (int i = -n; i <= n; ++i)
+        for (int j = -n; j <= n; ++j)
+            sumW += kernel.W(std::hypot(i * dx, j * dx)) * dx * dx;
+    return sumW;
+}
+
+// The same exact hydrostatic field with the scheme's gradient corrected on
+// every fluid particle (surfacePressureGradient corrected, particles all):
+// the pairs take the corrected particle's L_a, which removes the symmetric
+// pairs' lattice factor kappa = 0.987, and what is left is the particle's
+// volume dx^2 / S0: the side wall reads rho g H^2 / 2 / S0 (0.9949 of it),
+// as the corrected particle's m grad(P) / rho0 sums over the water to the
+// field's integral times its volume per dx^2.  Bound 0.1 % (measured 0.9955
+// of rho g H^2 / 2 at dx = 0.02, 0.9950 at 0.01 and 0.9949 at 0.005: the
+// cut supports of the top rows add about 0.05 % at this spacing).  With the
+// corrected gradient on the surface particles only (impactPressure's),
+// only the top row's pairs change: within 0.1 % of the symmetric pairs.
+TEST(Forces, CorrectedGradientPairsReadTheHydrostaticForceWithoutTheLatticeFactor)
+{
+    ISPH_TWO_DIMENSIONAL_SCENE("particleSetup's tank");
+    isph::test::TestDirectory dir;
+    const scalar dx = 0.02, rho = 1000, g = 9.81, H = 0.5;
+    writeTankCase(dir, dx);
+    ParticleSet p = tankParticles(dir.path());
+    for (std::size_t i = 0; i < p.size(); ++i)
+    {
+        p.pressure[i] = std::max(0.0, rho * g * (H - p.position[i][1]));
+        // The top row is the free surface (the solver's P = 0 there is not
+        // this field's rho g dx / 2, which is the point here).
+        p.freeSurface[i] = isFluid(p.type[i]) && p.position[i][1] > H - dx;
+    }
+    // The wall particles above the water are dry.
+    for (std::size_t i = 0; i < p.size(); ++i)
+        if (!isFluid(p.type[i]) && p.position[i][1] > H)
+            p.freeSurface[i] = 1;
+    const SphModel m = wendlandModel(dx);
+    const double exact = rho * g * H * H / 2;
+    const double kappa = latticeWallFactor(m.kernel, dx);
+    std::map<CorrectedGradient, double> force;
+    for (const CorrectedGradient which :
+         {CorrectedGradient::none, CorrectedGradient::surfaceParticles, CorrectedGradient::all})
+    {
+        FunctionObjectContext c{dir.path(), m, p, 0, "0", {}, {}};
+        c.correctedGradient = which;
+        const std::string name = "right" + std::to_string(static_cast<int>(which));
+        auto f = forces(forcesEntry(name, "(rightWall)"), c);
+        ASSERT_EQ(f.size(), 1u);
+        f[0]->execute(0, p);
+        force[which] = forceRows(dir.path(), name)[0][1];
+    }
+    const double S0 = latticeKernelSum(m.kernel, dx);
+    EXPECT_NEAR(S0, 1.0051, 1e-4);
+    EXPECT_NEAR(force[CorrectedGradient::none] / (kappa * exact), 1.0, 0.001);
+    EXPECT_NEAR(force[CorrectedGradient::surfaceParticles] / force[CorrectedGradient::none], 1.0,
+                0.001)
+        << force[CorrectedGradient::surfaceParticles] / exact;
+    EXPECT_NEAR(force[CorrectedGradient::all] / (exact / S0), 1.0, 0.001)
+        << force[CorrectedGradient::all] / exact;
 }
 
 // One row per execute(); a run started again from a time keeps the rows

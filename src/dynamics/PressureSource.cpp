@@ -16,17 +16,26 @@ namespace isph
 namespace
 {
 
+// A wall particle's own velocity in its divergence (PressureSource.hpp).
+enum class WallVelocity
+{
+    zero,
+    tangential,
+    tangentialAtContactLine
+};
+
 // Both types: a weighted density term, with or without the divergence.
 class DensityAndVelocitySource final : public PressureSource
 {
 public:
     DensityAndVelocitySource(scalar densityWeight, bool divergence, bool compressionOnly,
                              const FreeSurfaceDetector& surface, bool errorCompensating = false,
-                             scalar stepAveraging = 0, scalar divergenceWeight = 1)
+                             scalar stepAveraging = 0, scalar divergenceWeight = 1,
+                             WallVelocity wallVelocity = WallVelocity::zero)
         : weight_(densityWeight), divergence_(divergence), compressionOnly_(compressionOnly),
           errorCompensating_(errorCompensating), holdSparseInterior_(surface.keepsSparseInterior()),
           floorError_(surface.densityRatio() - 1), stepAveraging_(stepAveraging),
-          divergenceWeight_(divergenceWeight)
+          divergenceWeight_(divergenceWeight), wallVelocity_(wallVelocity)
     {
     }
 
@@ -35,6 +44,7 @@ public:
     {
         const std::size_t n = p.size();
         const auto dummy = static_cast<std::uint8_t>(ParticleType::dummy);
+        const auto wall = static_cast<std::uint8_t>(ParticleType::wall);
         const scalar r2max = model.kernel.radius() * model.kernel.radius();
         const scalar sourceScale = 1 / (model.rho0 * dt * dt);
         const scalar weight = stepWeight(dt);
@@ -47,6 +57,11 @@ public:
                 continue;
             scalar divergence = 0; // rho_a div(u*)_a
             bool touchesSurface = false;
+            // sum_b m r_ab F_ab over the non-dummy neighbours: the divergence
+            // with a's velocity u instead of u*_a is divergence - (u - u*_a).moment.
+            Vector moment = Vector::Zero();
+            const bool wallMoment =
+                divergence_ && wallVelocity_ != WallVelocity::zero && p.type[a] == wall;
             if (needNeighbours)
             {
                 for (const std::int32_t* it = nl.begin(a); it != nl.end(a); ++it)
@@ -64,11 +79,18 @@ public:
                         const Vector ub = isFluid(p.type[b]) ? p.velocity[b] : Vector::Zero();
                         divergence += model.mass * (ub - p.velocity[a]).dot(rab) *
                                       model.kernel.gradientFactor(r);
+                        if (wallMoment)
+                            moment += (model.mass * model.kernel.gradientFactor(r)) * rab;
                     }
                     if (p.freeSurface[b])
                         touchesSurface = true;
                 }
             }
+            if (wallMoment &&
+                (wallVelocity_ == WallVelocity::tangential ||
+                 (wallVelocity_ == WallVelocity::tangentialAtContactLine && touchesSurface)))
+                divergence -=
+                    (tangentialFluidVelocity(p, nl, model, a) - p.velocity[a]).dot(moment);
             scalar densityError = p.density[a] - model.rho0;
             if (((compressionOnly_ && touchesSurface) || p.freeSurface[a]) && densityError < 0)
                 densityError = 0;
@@ -152,7 +174,45 @@ private:
     // gradient (0.2923 s), SPS (0.2870 s), the density error averaged over
     // the kernel (0.2882 s).
     scalar divergenceWeight_;
+    // wallVelocity tangential: a wall particle's own velocity in its
+    // divergence is the fluid's next to it along the wall (PressureSource.hpp).
+    WallVelocity wallVelocity_;
     mutable scalar meanStep_ = 0; // the state of stepWeight
+
+    // The kernel-weighted mean velocity of the fluid in a's support less its
+    // part along the wall's normal at a (from the solid particles around a,
+    // sum_b (r_a - r_b) W_ab, which points out of the wall); zero with no
+    // fluid in the support.
+    static Vector tangentialFluidVelocity(const ParticleSet& p, const NeighbourList& nl,
+                                          const SphModel& model, std::size_t a)
+    {
+        const scalar r2max = model.kernel.radius() * model.kernel.radius();
+        Vector mean = Vector::Zero(), normal = Vector::Zero();
+        scalar weight = 0;
+        for (const std::int32_t* it = nl.begin(a); it != nl.end(a); ++it)
+        {
+            const auto b = static_cast<std::size_t>(*it);
+            const Vector rab = p.position[a] - p.position[b];
+            const scalar r2 = rab.squaredNorm();
+            if (r2 >= r2max || r2 == 0)
+                continue;
+            const scalar w = model.kernel.W(std::sqrt(r2));
+            if (isFluid(p.type[b]))
+            {
+                mean += w * p.velocity[b];
+                weight += w;
+            }
+            else
+                normal += w * rab;
+        }
+        if (weight <= 0)
+            return Vector::Zero();
+        mean /= weight;
+        const scalar length = normal.norm();
+        if (length > 0)
+            mean -= mean.dot(normal / length) * (normal / length);
+        return mean;
+    }
 };
 
 bool readCompressionOnly(const ModelCoefficients& c)
@@ -199,8 +259,13 @@ const SourceTable& sourceTable()
               const scalar divergenceWeight = c.get<double>("divergenceWeight", 1.0);
               c.require(divergenceWeight > 0 && divergenceWeight <= 1, "divergenceWeight",
                         "a value in (0, 1]", divergenceWeight);
+              const std::string wallVelocity = c.getWord(
+                  "wallVelocity", {"zero", "tangential", "tangentialAtContactLine"}, "zero");
               return std::make_unique<DensityAndVelocitySource>(
-                  weight, true, readCompressionOnly(c), s, false, averaging, divergenceWeight);
+                  weight, true, readCompressionOnly(c), s, false, averaging, divergenceWeight,
+                  wallVelocity == "zero"         ? WallVelocity::zero
+                  : wallVelocity == "tangential" ? WallVelocity::tangential
+                                                 : WallVelocity::tangentialAtContactLine);
           }}});
     return table;
 }

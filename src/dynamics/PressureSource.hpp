@@ -12,7 +12,7 @@
 //     the divergence-free source (Cummins & Rudman 1999; Lind et al. 2012):
 //     smooth, but density errors are not corrected (see DensityCorrection);
 //   mixed { densityWeight 0.05; divergenceWeight 1; nearSurface full;
-//           stepAveraging 0; }
+//           stepAveraging 0; wallVelocity zero; }
 //       s_a = densityWeight (rho*_a - rho0) / (rho0 dt^2)
 //             - divergenceWeight div(u*)_a / dt,
 //       rho_a div(u*)_a = sum_b m (u*_b - u*_a).grad W_ab
@@ -42,6 +42,38 @@
 //     other, and there some mode reaches k = 1.9-2: with densityWeight 0.1
 //     and 0.05 (divergenceWeight 1) the energy guard stopped the run, 0.02,
 //     0 and divergenceWeight 0.9 ran on (PressureSource.cpp).
+//     wallVelocity (default zero): a wall particle's own velocity in its
+//     divergence.  zero: the wall's, at rest.  tangential: the kernel mean of
+//     the fluid's velocity in its support less its part along the wall's
+//     normal there (sum_b (r_a - r_b) W_ab over its solid neighbours), so
+//     that only the water's approach to the wall counts.
+//     tangentialAtContactLine: that on the wall particles with a free-surface
+//     particle (fluid, or a dry wall particle) in their support, zero on the
+//     others.  Why: a film running up a wall (the downstream wall of
+//     tutorials/damBreakImpact) wets one wall particle after another, and
+//     the one just wetted, at rest, sees the film's water arriving from one
+//     side and none leaving on the other: a compression of order U / dx
+//     from the cut support, not the flow (tests/unit/PressureSourceTest.cpp,
+//     WallVelocityTangential...).  At H/dx = 80 each wetting gave the new
+//     wall particle 2.3-2.8 rho g H and the sensor P4 a jump of up to
+//     0.8 rho g H that decayed over 5-7 steps (by hand).  Measured on the
+//     impact (docs/pressure.md, docs/impactRefinementContactLine.md, against
+//     impactPressure's docs/impactRefinement.md), at H/dx = 160:
+//     tangentialAtContactLine takes the second rise from 0.29 / 0.39 / 0.38
+//     off at P1 / P3 / P4 to 0.11 / 0.17 / 0.07, the noise from 0.015 /
+//     0.014 / 0.014 to 0.012 / 0.012 / 0.012 rho g H, the lowest sample after
+//     the arrival from -0.79 to -0.57 rho g H and P4's arrival from 0.195
+//     early to 0.110 late; the plateau stays (0.155 / 0.096 / 0.110 against
+//     0.151 / 0.092 / 0.106).  What it leaves: single-step drops of the
+//     whole film's pressure, at P4 to below -0.5 rho g H at H/dx = 80 and
+//     160 before its arrival (where the lowest-after-the-arrival measure
+//     does not look; docs/impactRefinementContactLine.png), each with a wall
+//     particle under the thin film changing between wet and dry from one
+//     step to the next (by hand at 80).  At the tutorial's H/dx = 40 its noise is
+//     0.036-0.040 against 0.030 and 0.021 at P4.  tangential everywhere
+//     lifts the corner's pressure (plateau 0.211 / 0.139 / 0.167 at 40): the
+//     bed's wall particles near the corner then take the stream's velocity
+//     into the corner as theirs.  Only with the divergence (mixed).
 //   errorCompensating { nearSurface full; }
 //       s_a = |dt div(u*)_a| (rho*_a - rho0) / (rho0 dt^2)
 //             - (1 + |rho*_a - rho0| / rho0) div(u*)_a / dt

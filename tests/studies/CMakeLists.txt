@@ -80,6 +80,16 @@ add_test(NAME study.impactRefinement
                  --out "${CMAKE_CURRENT_BINARY_DIR}/report/impactRefinement.md")
 set_tests_properties(study.impactRefinement PROPERTIES LABELS study TIMEOUT 14400
                      ENVIRONMENT OMP_NUM_THREADS=2)
+# The same for the candidate whose wall particles at the film's edge take the
+# fluid's velocity along the wall (docs/impactRefinementContactLine.md).
+add_test(NAME study.impactRefinementContactLine
+         COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/pressureSchemes"
+                 --refine ${refine} ${refineCheck} --bin "${ISPH_BIN_DIR}"
+                 --candidate "impactPressure, tangential wall velocity at the contact line"
+                 --work "${CMAKE_CURRENT_BINARY_DIR}/impactRefinementContactLine"
+                 --out "${CMAKE_CURRENT_BINARY_DIR}/report/impactRefinementContactLine.md")
+set_tests_properties(study.impactRefinementContactLine PROPERTIES LABELS study TIMEOUT 14400
+                     ENVIRONMENT OMP_NUM_THREADS=2)
 
 # The solitary wave with the SPS model and water's viscosity, per bed
 # treatment (issue #16): three runs of the tutorial, about 8 minutes each on

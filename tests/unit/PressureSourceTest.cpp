@@ -194,3 +194,89 @@ TEST(PressureSource, DivergenceWeightScalesTheDivergenceTermOnly)
         }
     }
 }
+
+// wallVelocity (mixed): a film of water 4 rows thick sliding at U along a
+// flat wall (a wall row and two dummy rows under it), ending at x = 0; the
+// wall particles beyond the film are dry (flagged free-surface).  With the
+// wall particles at rest in their own divergence, the wet wall particles
+// near the film's end see water arriving from one side only and nothing
+// leaving on the other: a compression of order U / dx that the uniform
+// film does not have (what makes a film running up a wall kick each wall
+// particle it wets; docs/pressure.md): measured 0.108 U / (dx dt), bound
+// 0.05.  With the fluid's tangential
+// velocity as theirs the uniform film has no divergence anywhere; under the
+// film's middle the three choices agree, and tangentialAtContactLine
+// changes only the wall particles with a free-surface particle in their
+// support.
+TEST(PressureSource, WallVelocityTangentialRemovesTheFilmEndsCompression)
+{
+    ISPH_TWO_DIMENSIONAL_SCENE("a plane wall under a film");
+    const scalar dx = 0.02, U = 1.0, dt = 1e-3;
+    const SphModel m = isph::test::latticeModel(dx);
+    ParticleSet p;
+    p.spacing = dx;
+    label id = 0;
+    const int length = 30; // the film over -30 dx < x < 0, the wall over -40 dx < x < 10 dx
+    for (int i = -length; i < 0; ++i)
+        for (int j = 0; j < 4; ++j)
+        {
+            const std::size_t k = p.size();
+            p.add(Vector((i + 0.5) * dx, (j + 0.5) * dx), ParticleType::fluid, id++, Vector(U, 0),
+                  0, m.rho0);
+            p.freeSurface[k] = j == 3 || i == -1;
+        }
+    for (int i = -length - 10; i < 10; ++i)
+        for (int j = 0; j < 3; ++j)
+        {
+            const std::size_t k = p.size();
+            p.add(Vector((i + 0.5) * dx, -(j + 0.5) * dx),
+                  j == 0 ? ParticleType::wall : ParticleType::dummy, id++, Vector::Zero(), 0,
+                  m.rho0);
+            if (j == 0)
+                p.freeSurface[k] = i >= 0 || i < -length; // dry beyond the film
+        }
+    NeighbourList nl;
+    nl.build(p, m.kernel.radius()); // sorts the particles by cell
+    const auto source = [&](const std::string& wall)
+    {
+        return sourceOf("pressureSource { type mixed; densityWeight 0; wallVelocity " + wall +
+                            "; }",
+                        p, nl, m, dt);
+    };
+    const std::vector<scalar> zero = source("zero"), tangential = source("tangential"),
+                              contact = source("tangentialAtContactLine");
+    const scalar scale = U / (dx * dt); // the source of a divergence of U / dx
+    scalar largestAtEnd = 0;
+    for (std::size_t k = 0; k < p.size(); ++k)
+    {
+        if (p.type[k] != static_cast<std::uint8_t>(ParticleType::wall))
+            continue;
+        const scalar x = p.position[k][0];
+        if (p.freeSurface[k])
+            continue; // a dry wall particle: no equation
+        EXPECT_NEAR(tangential[k], 0, 1e-9 * scale) << "x = " << x;
+        if (x < -10 * dx && x > -(length - 10) * dx)
+        {
+            // under the middle of the film
+            EXPECT_NEAR(zero[k], 0, 1e-9 * scale) << "x = " << x;
+            EXPECT_EQ(contact[k], zero[k]) << "x = " << x;
+        }
+        if (x > -3 * dx)
+        {
+            largestAtEnd = std::max(largestAtEnd, std::abs(zero[k]));
+            EXPECT_NEAR(contact[k], 0, 1e-9 * scale) << "x = " << x;
+        }
+    }
+    EXPECT_GT(largestAtEnd, 0.05 * scale)
+        << "the film's end is not compressed with the wall at rest";
+
+    try
+    {
+        source("slip");
+        ADD_FAILURE() << "wallVelocity slip was accepted";
+    }
+    catch (const std::exception& e)
+    {
+        EXPECT_NE(std::string(e.what()).find("wallVelocity"), std::string::npos) << e.what();
+    }
+}

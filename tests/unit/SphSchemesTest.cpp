@@ -83,7 +83,8 @@ TEST(SphSchemes, EachModelReadsItsOwnCoefficients)
               "densityAndDivergence (densityRatio 0.99, positionDivergence 1.2, gapDensityRatio 0, "
               "walls density)");
     EXPECT_EQ(summaryOf(s, "pressureSource"),
-              "mixed (densityWeight 0.1, stepAveraging 0, divergenceWeight 1, nearSurface full)");
+              "mixed (densityWeight 0.1, stepAveraging 0, divergenceWeight 1, wallVelocity zero, "
+              "nearSurface full)");
     EXPECT_EQ(summaryOf(s, "shifting"), "fickian (coefficient 0.02, maxShift 0.2)");
     EXPECT_EQ(summaryOf(s, "wallCollision"), "minimumDistance (minDistance 0.75, direction line)");
     EXPECT_EQ(s.wallShear.kind, WallShear::slip);
@@ -202,7 +203,8 @@ TEST(SphSchemes, PresetsSelectWhatTheySay)
 
     const SphSchemes still = preset("stillWater");
     EXPECT_EQ(summaryOf(still, "pressureSource"),
-              "mixed (densityWeight 0.05, stepAveraging 0, divergenceWeight 1, nearSurface "
+              "mixed (densityWeight 0.05, stepAveraging 0, divergenceWeight 1, wallVelocity zero, "
+              "nearSurface "
               "compressionOnly)");
     EXPECT_EQ(summaryOf(still, "surfacePressureGradient"), "corrected (particles surface)");
     EXPECT_EQ(summaryOf(still, "freeSurface"),
@@ -228,7 +230,8 @@ TEST(SphSchemes, EntriesAfterAPresetOverrideIt)
                          isph::test::latticeModel());
     EXPECT_EQ(summaryOf(merged, "shifting"), "fickian (coefficient 0.02, maxShift 0.2)");
     EXPECT_EQ(summaryOf(merged, "pressureSource"),
-              "mixed (densityWeight 0.05, stepAveraging 0, divergenceWeight 1, nearSurface full)");
+              "mixed (densityWeight 0.05, stepAveraging 0, divergenceWeight 1, wallVelocity zero, "
+              "nearSurface full)");
 }
 
 TEST(SphSchemes, MissingPresetNamesTheFoldersSearchedAndWhatIsThere)

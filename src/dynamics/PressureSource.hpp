@@ -60,16 +60,17 @@
 //     impact (docs/pressure.md, docs/impactRefinementContactLine.md, against
 //     impactPressure's docs/impactRefinement.md), at H/dx = 160:
 //     tangentialAtContactLine takes the second rise from 0.29 / 0.39 / 0.38
-//     off at P1 / P3 / P4 to 0.11 / 0.17 / 0.07, the noise from 0.015 /
-//     0.014 / 0.014 to 0.012 / 0.012 / 0.012 rho g H, the lowest sample after
-//     the arrival from -0.79 to -0.57 rho g H and P4's arrival from 0.195
-//     early to 0.110 late; the plateau stays (0.155 / 0.096 / 0.110 against
-//     0.151 / 0.092 / 0.106).  What it leaves: single-step drops of the
-//     whole film's pressure, at P4 to below -0.5 rho g H at H/dx = 80 and
-//     160 before its arrival (where the lowest-after-the-arrival measure
-//     does not look; docs/impactRefinementContactLine.png), each with a wall
-//     particle under the thin film changing between wet and dry from one
-//     step to the next (by hand at 80).  At the tutorial's H/dx = 40 its noise is
+//     off at P1 / P3 / P4 to 0.14 / 0.26 / 0.09 and the noise from 0.015 /
+//     0.014 / 0.014 to 0.012 / 0.013 / 0.012 rho g H; the plateau stays
+//     (0.153 / 0.096 / 0.108 against 0.151 / 0.092 / 0.106).  The arrival at
+//     P4 and the lowest sample after the arrival are single samples of the
+//     film: 0.258 early and -1.33 rho g H in that run, 0.110 late and -0.57
+//     in the same scheme with its divergence summed in another order
+//     (bd86e24's runs), where the preset has 0.195 early and -0.79.  What
+//     the wall velocity leaves: single-step drops and jumps of the whole
+//     film's pressure, each with a wall particle under the thin film
+//     changing between wet and dry from one step to the next (by hand at
+//     H/dx = 80).  At the tutorial's H/dx = 40 its noise is
 //     0.036-0.040 against 0.030 and 0.021 at P4.  tangential everywhere
 //     lifts the corner's pressure (plateau 0.211 / 0.139 / 0.167 at 40): the
 //     bed's wall particles near the corner then take the stream's velocity

@@ -68,6 +68,29 @@ WallForceSampler::WallForceSampler(const ParticleSet& p, const std::vector<WallF
     for (const Vector& r : selectedPosition)
         grid_.forEachCellIndexAround(grid_.cellCoordinates(r),
                                      [&](std::size_t cell) { selectedNear_[cell] = 1; });
+    // The cells within two of a selected slot's: the fluid a corrected
+    // gradient's K_a needs (a's neighbours lie a cell from a).
+    selectedNear2_.assign(grid_.cellCount(), 0);
+    for (const Vector& r : selectedPosition)
+    {
+        const std::array<long, dim> centre = grid_.cellCoordinates(r);
+        std::array<long, dim> k{};
+        k.fill(-2);
+        while (true)
+        {
+            std::array<long, dim> cell{};
+            for (int d = 0; d < dim; ++d)
+                cell[d] = centre[d] + k[d];
+            if (grid_.inside(cell))
+                selectedNear2_[grid_.linearIndex(cell)] = 1;
+            int d = 0;
+            while (d < dim && k[d] == 2)
+                k[d++] = -2;
+            if (d == dim)
+                break;
+            ++k[d];
+        }
+    }
 }
 
 std::vector<WallForceWeight> WallForceSampler::weights(const std::vector<std::uint8_t>& selected)
@@ -84,13 +107,33 @@ WallForce WallForceSampler::sample(const ParticleSet& p, const WallForceTerms& t
     WallForce out;
     if (selectedCount_ == 0)
         return out;
-    // The solid particles' present pressure and density, by slot.
+    // The solid particles' present pressure and density, by slot; with a
+    // corrected gradient also which are dry walls (left out of K_a) and the
+    // fluid within two cells of a selected slot (K_a's fluid neighbours),
+    // sorted by cell, when a particle the scheme corrects lies near one.
     const std::size_t slots = position_.size();
+    const bool corrected = terms.corrected != CorrectedGradient::none;
     std::vector<scalar> pOverRho2(slots, 0), density(slots, 1), pressure(slots, 0);
+    std::vector<std::uint8_t> dry(corrected ? slots : 0, 0);
+    std::vector<std::size_t> fluid, fluidOrder, fluidCellStart;
+    bool anyCorrected = false;
     for (std::size_t i = 0; i < p.size(); ++i)
     {
         if (isFluid(p.type[i]))
+        {
+            if (!corrected)
+                continue;
+            const std::array<long, dim> c = grid_.cellCoordinates(p.position[i]);
+            if (!grid_.inside(c))
+                continue;
+            const std::size_t cell = grid_.linearIndex(c);
+            if (selectedNear2_[cell])
+                fluid.push_back(i);
+            anyCorrected =
+                anyCorrected || (selectedNear_[cell] &&
+                                 (terms.corrected == CorrectedGradient::all || p.freeSurface[i]));
             continue;
+        }
         const label id = p.id[i];
         if (id < 0 || static_cast<std::size_t>(id) >= slotOfId_.size() ||
             slotOfId_[static_cast<std::size_t>(id)] < 0)
@@ -99,37 +142,17 @@ WallForce WallForceSampler::sample(const ParticleSet& p, const WallForceTerms& t
         density[slot] = p.density[i];
         pOverRho2[slot] = p.pressure[i] / (p.density[i] * p.density[i]);
         pressure[slot] = p.pressure[i];
+        if (corrected)
+            dry[slot] = p.freeSurface[i] && p.pressure[i] <= 0;
     }
-
-    // With a corrected gradient: the solid particles a dry wall (left out
-    // of K_a), and the fluid sorted by cell for K_a's fluid neighbours.
-    const bool corrected = terms.corrected != CorrectedGradient::none;
-    std::vector<std::uint8_t> dry(corrected ? slots : 0, 0);
-    std::vector<std::size_t> fluid, fluidOrder, fluidCellStart;
     CellGrid fluidGrid;
-    if (corrected)
+    if (anyCorrected)
     {
-        for (std::size_t i = 0; i < p.size(); ++i)
-        {
-            if (isFluid(p.type[i]))
-            {
-                fluid.push_back(i);
-                continue;
-            }
-            const label id = p.id[i];
-            if (id >= 0 && static_cast<std::size_t>(id) < slotOfId_.size() &&
-                slotOfId_[static_cast<std::size_t>(id)] >= 0)
-                dry[static_cast<std::size_t>(slotOfId_[static_cast<std::size_t>(id)])] =
-                    p.freeSurface[i] && p.pressure[i] <= 0;
-        }
         std::vector<Vector> fluidPosition(fluid.size());
         for (std::size_t k = 0; k < fluid.size(); ++k)
             fluidPosition[k] = p.position[fluid[k]];
-        if (!fluid.empty())
-        {
-            fluidGrid.fit(fluidPosition, kernel_.radius());
-            fluidGrid.sortByCell(fluidPosition, fluidOrder, fluidCellStart);
-        }
+        fluidGrid.fit(fluidPosition, kernel_.radius());
+        fluidGrid.sortByCell(fluidPosition, fluidOrder, fluidCellStart);
     }
 
     const scalar m = terms.mass;
@@ -204,9 +227,11 @@ WallForce WallForceSampler::sample(const ParticleSet& p, const WallForceTerms& t
             if (!friction && grid_.inside(c) && !selectedNear_[grid_.linearIndex(c)])
                 continue;
             const scalar pa = p.pressure[a] / (p.density[a] * p.density[a]);
+            // Corrected, and near a selected slot (anyCorrected then holds).
             const bool correctedA =
-                terms.corrected == CorrectedGradient::all ||
-                (terms.corrected == CorrectedGradient::surfaceParticles && p.freeSurface[a]);
+                (terms.corrected == CorrectedGradient::all ||
+                 (terms.corrected == CorrectedGradient::surfaceParticles && p.freeSurface[a])) &&
+                grid_.inside(c) && selectedNear_[grid_.linearIndex(c)];
             const Eigen::Matrix<scalar, dim, dim> L =
                 correctedA ? correction(a, c) : Eigen::Matrix<scalar, dim, dim>::Identity();
             scalar nearest2 = reach2;

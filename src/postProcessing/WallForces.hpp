@@ -166,6 +166,9 @@ private:
     // By cell: whether a selected slot lies in it or a cell around it; a
     // fluid particle in a cell without one adds nothing (the water's bulk).
     std::vector<std::uint8_t> selectedNear_;
+    // By cell: whether a selected slot lies within two cells (the fluid a
+    // corrected particle's K_a needs).
+    std::vector<std::uint8_t> selectedNear2_;
 };
 
 } // namespace isph

@@ -4,6 +4,7 @@
 // query visits the 3^dim surrounding cells and nothing else (no O(N^2)).
 #include "core/Types.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cstddef>
 #include <vector>
@@ -22,6 +23,13 @@ public:
     std::array<long, dim> cellCoordinates(const Vector& r) const;
     std::size_t linearIndex(const std::array<long, dim>& c) const;
     bool inside(const std::array<long, dim>& c) const;
+    // c with each coordinate moved into the grid's range: the nearest cell.
+    std::array<long, dim> clamped(std::array<long, dim> c) const
+    {
+        for (int d = 0; d < dim; ++d)
+            c[d] = std::clamp(c[d], 0L, n_[d] - 1);
+        return c;
+    }
     // Whether r lies in the grid's cells: the fitted box grown by one cell
     // on every side, so a position outside is farther than a cell from
     // every fitted one.

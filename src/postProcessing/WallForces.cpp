@@ -124,8 +124,14 @@ WallForce WallForceSampler::sample(const ParticleSet& p, const WallForceTerms& t
             if (!corrected)
                 continue;
             const std::array<long, dim> c = grid_.cellCoordinates(p.position[i]);
+            // Outside the grid (beyond a cell past every solid particle): a
+            // neighbour only of the particles in the grid's nearest cell.
             if (!grid_.inside(c))
+            {
+                if (selectedNear2_[grid_.linearIndex(grid_.clamped(c))])
+                    fluid.push_back(i);
                 continue;
+            }
             const std::size_t cell = grid_.linearIndex(c);
             if (selectedNear2_[cell])
                 fluid.push_back(i);

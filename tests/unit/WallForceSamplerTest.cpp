@@ -4,11 +4,13 @@
 #include "LatticeTank.hpp"
 #include "dynamics/PressureGradient.hpp"
 #include "dynamics/SphModel.hpp"
+#include "dynamics/SurfacePressureGradient.hpp"
 #include "dynamics/ViscousAcceleration.hpp"
 #include "neighbourhood/NeighbourList.hpp"
 #include "particles/ParticleSet.hpp"
 #include "postProcessing/WallForces.hpp"
 
+#include <Eigen/LU>
 #include <gtest/gtest.h>
 
 #include <omp.h>
@@ -138,4 +140,75 @@ TEST(WallForceSampler, TheSameOnOneAndTwoThreadsAndSplitsBySelection)
     EXPECT_LT(relativeDifference(l + f, one), 1e-12);
     EXPECT_LT(l[0], 0); // the fluid pushes the left wall to -x
     EXPECT_LT(f[1], 0); // and the floor down
+}
+
+// With the gradient corrected on every fluid particle, each fluid particle
+// gives the walls its pairs with its own L_a = K_a^-1, K_a over all its
+// neighbours as the solver forms it (dynamics/SurfacePressureGradient's
+// differenceSums): against that sum formed here from the solver's K_a,
+// for a jittered tank with random pressures and a column of water standing
+// above the side wall's top, past the sampler's grid of solid particles
+// (its neighbours there complete the K_a of the particles by the wall's
+// top).  Exact to round-off.
+TEST(WallForceSampler, CorrectedPairsUseTheSolversCorrectionMatrix)
+{
+    const scalar dx = 0.02;
+    const SphModel m = wendlandModel(dx);
+    const std::array<int, 3> n{12, 9, 5};
+    ParticleSet p = tankBlock(dx, n, 3, m);
+    label id = static_cast<label>(p.size());
+    for (int j = n[1]; j < n[1] + 10; ++j)
+        for (int i = 0; i < 3; ++i)
+        {
+            Vector r = Vector::Zero();
+            r[0] = (i + 0.5) * dx;
+            r[1] = (j + 0.5) * dx;
+            if (dim == 3)
+                r[dim - 1] = 2.5 * dx;
+            p.add(r, ParticleType::fluid, id++, Vector::Zero(), 0, m.rho0);
+        }
+    std::mt19937 random(11);
+    std::uniform_real_distribution<scalar> unit(-1, 1);
+    for (std::size_t i = 0; i < p.size(); ++i)
+    {
+        p.pressure[i] = 5000 + 3000 * unit(random);
+        p.density[i] = m.rho0 * (1 + 0.02 * unit(random));
+        if (isFluid(p.type[i]))
+            for (int d = 0; d < dim; ++d)
+                p.position[i][d] += 0.2 * dx * unit(random);
+    }
+    const WallForceSampler sampler(p, WallForceSampler::weights(allSolids(p)), m.kernel);
+    NeighbourList nl;
+    nl.build(p, 1.1 * m.kernel.radius()); // reorders p by cell
+    const scalar r2max = m.kernel.radius() * m.kernel.radius();
+    Vector expected = Vector::Zero();
+    for (std::size_t a = 0; a < p.size(); ++a)
+    {
+        if (!isFluid(p.type[a]))
+            continue;
+        const DifferenceSums s = differenceSums(p, nl, m, a);
+        ASSERT_GT(std::abs(s.K.determinant()), 0.05);
+        const Eigen::Matrix<scalar, dim, dim> L = s.K.inverse();
+        for (const std::int32_t* it = nl.begin(a); it != nl.end(a); ++it)
+        {
+            const auto b = static_cast<std::size_t>(*it);
+            const Vector rab = p.position[a] - p.position[b];
+            const scalar r2 = rab.squaredNorm();
+            if (isFluid(p.type[b]) || r2 >= r2max || r2 == 0)
+                continue;
+            expected += (m.mass * m.mass / p.density[b] * (p.pressure[a] + p.pressure[b]) / m.rho0 *
+                         m.kernel.gradientFactor(std::sqrt(r2))) *
+                        (L * rab);
+        }
+    }
+    WallForceTerms terms{m.mass, m.eta2(), 0, WallViscousTerm::slip, 0, dx};
+    terms.corrected = CorrectedGradient::all;
+    terms.rho0 = m.rho0;
+    const WallForce f = sampler.sample(p, terms);
+    EXPECT_GT(f.pressure.norm(), 1.0);
+    EXPECT_LT(relativeDifference(f.pressure, expected), 1e-10)
+        << f.pressure.transpose() << " against " << expected.transpose();
+    // The symmetric pairs differ from these by the lattice's factor and more.
+    terms.corrected = CorrectedGradient::none;
+    EXPECT_GT(relativeDifference(sampler.sample(p, terms).pressure, expected), 1e-3);
 }

@@ -216,20 +216,28 @@ TEST(PressureSource, WallVelocityTangentialRemovesTheFilmEndsCompression)
     ParticleSet p;
     p.spacing = dx;
     label id = 0;
+    // A point of the scene's plane (built in any dimension; the test runs in 2D).
+    const auto at = [](scalar x, scalar y)
+    {
+        Vector r = Vector::Zero();
+        r[0] = x;
+        r[1] = y;
+        return r;
+    };
     const int length = 30; // the film over -30 dx < x < 0, the wall over -40 dx < x < 10 dx
     for (int i = -length; i < 0; ++i)
         for (int j = 0; j < 4; ++j)
         {
             const std::size_t k = p.size();
-            p.add(Vector((i + 0.5) * dx, (j + 0.5) * dx), ParticleType::fluid, id++, Vector(U, 0),
-                  0, m.rho0);
+            p.add(at((i + 0.5) * dx, (j + 0.5) * dx), ParticleType::fluid, id++, at(U, 0), 0,
+                  m.rho0);
             p.freeSurface[k] = j == 3 || i == -1;
         }
     for (int i = -length - 10; i < 10; ++i)
         for (int j = 0; j < 3; ++j)
         {
             const std::size_t k = p.size();
-            p.add(Vector((i + 0.5) * dx, -(j + 0.5) * dx),
+            p.add(at((i + 0.5) * dx, -(j + 0.5) * dx),
                   j == 0 ? ParticleType::wall : ParticleType::dummy, id++, Vector::Zero(), 0,
                   m.rho0);
             if (j == 0)

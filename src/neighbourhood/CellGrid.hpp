@@ -39,11 +39,13 @@ public:
     }
 
     // Calls f(index) with the linear index of each of the 3^dim cells round
-    // `centre` that lie inside the grid.
-    template <class F> void forEachCellIndexAround(const std::array<long, dim>& centre, F&& f) const
+    // `centre` that lie inside the grid (with Reach: the (2 Reach + 1)^dim
+    // cells within Reach cells of it).
+    template <long Reach = 1, class F>
+    void forEachCellIndexAround(const std::array<long, dim>& centre, F&& f) const
     {
         std::array<long, dim> k{};
-        k.fill(-1);
+        k.fill(-Reach);
         while (true)
         {
             std::array<long, dim> cell{};
@@ -52,8 +54,8 @@ public:
             if (inside(cell))
                 f(linearIndex(cell));
             int d = 0;
-            while (d < dim && k[d] == 1)
-                k[d++] = -1;
+            while (d < dim && k[d] == Reach)
+                k[d++] = -Reach;
             if (d == dim)
                 return;
             ++k[d];

@@ -72,25 +72,8 @@ WallForceSampler::WallForceSampler(const ParticleSet& p, const std::vector<WallF
     // gradient's K_a needs (a's neighbours lie a cell from a).
     selectedNear2_.assign(grid_.cellCount(), 0);
     for (const Vector& r : selectedPosition)
-    {
-        const std::array<long, dim> centre = grid_.cellCoordinates(r);
-        std::array<long, dim> k{};
-        k.fill(-2);
-        while (true)
-        {
-            std::array<long, dim> cell{};
-            for (int d = 0; d < dim; ++d)
-                cell[d] = centre[d] + k[d];
-            if (grid_.inside(cell))
-                selectedNear2_[grid_.linearIndex(cell)] = 1;
-            int d = 0;
-            while (d < dim && k[d] == 2)
-                k[d++] = -2;
-            if (d == dim)
-                break;
-            ++k[d];
-        }
-    }
+        grid_.forEachCellIndexAround<2>(grid_.cellCoordinates(r),
+                                        [&](std::size_t cell) { selectedNear2_[cell] = 1; });
 }
 
 std::vector<WallForceWeight> WallForceSampler::weights(const std::vector<std::uint8_t>& selected)

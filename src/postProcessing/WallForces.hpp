@@ -41,7 +41,9 @@
 //  away, as the corrected gradient takes it from the pressure field: the
 //  still tank held by the corrected gradient everywhere has the exact
 //  hydrostatic field, on which the symmetric pairs read kappa = 0.987 of
-//  its force and these 1.000 (tests/unit/ForcesTest.cpp).  Where the support
+//  its force and these 1 / S0 = 0.995, S0 = 1.0051 the lattice's kernel sum
+//  (the particle's volume m / rho0 is dx^2 / S0; tests/unit/ForcesTest.cpp;
+//  WallForceSamplerTest.cpp checks the pairs against the solver's K_a).  Where the support
 //  is cut (next to the surface or a dry wall) the two forms differ by
 //  2 P_a L_a sum_b V_b grad W_ab, which has no pairs; it is left out, and
 //  the free-surface particles, the one place the support is cut far, have

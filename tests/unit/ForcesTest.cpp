@@ -57,6 +57,17 @@ ParticleSet tankParticles(const fs::path& caseDir)
                               Dictionary::readFile(caseDir / "constant/g")));
 }
 
+// writeTankCase's particles with the exact hydrostatic pressure
+// rho g (H - y) on every particle (walls and dummies too, 0 above the water).
+ParticleSet hydrostaticTank(const isph::test::TestDirectory& dir, scalar dx, scalar rhoG, scalar H)
+{
+    writeTankCase(dir, dx);
+    ParticleSet p = tankParticles(dir.path());
+    for (std::size_t i = 0; i < p.size(); ++i)
+        p.pressure[i] = std::max(0.0, rhoG * (H - p.position[i][1]));
+    return p;
+}
+
 Dictionary controlDict(const std::string& functions)
 {
     return Dictionary::readString("FoamFile { object controlDict; }\n" + functions,
@@ -143,10 +154,7 @@ TEST(Forces, ExactHydrostaticPressureGivesRhoGHSquaredOverTwoOnTheSideWall)
     ISPH_TWO_DIMENSIONAL_SCENE("particleSetup's tank");
     isph::test::TestDirectory dir;
     const scalar dx = 0.02, rho = 1000, g = 9.81, H = 0.5;
-    writeTankCase(dir, dx);
-    ParticleSet p = tankParticles(dir.path());
-    for (std::size_t i = 0; i < p.size(); ++i)
-        p.pressure[i] = std::max(0.0, rho * g * (H - p.position[i][1]));
+    ParticleSet p = hydrostaticTank(dir, dx, rho * g, H);
     const SphModel m = wendlandModel(dx);
     const FunctionObjectContext c{dir.path(), m, p, 0, "0", {}, {}};
     auto f = forces(forcesEntry("right", "(rightWall)") + forcesEntry("left", "(leftWall)") +
@@ -214,15 +222,11 @@ TEST(Forces, CorrectedGradientPairsReadTheHydrostaticForceWithoutTheLatticeFacto
     ISPH_TWO_DIMENSIONAL_SCENE("particleSetup's tank");
     isph::test::TestDirectory dir;
     const scalar dx = 0.02, rho = 1000, g = 9.81, H = 0.5;
-    writeTankCase(dir, dx);
-    ParticleSet p = tankParticles(dir.path());
+    ParticleSet p = hydrostaticTank(dir, dx, rho * g, H);
+    // The top row is the free surface (the solver's P = 0 there is not this
+    // field's rho g dx / 2, which is the point here).
     for (std::size_t i = 0; i < p.size(); ++i)
-    {
-        p.pressure[i] = std::max(0.0, rho * g * (H - p.position[i][1]));
-        // The top row is the free surface (the solver's P = 0 there is not
-        // this field's rho g dx / 2, which is the point here).
         p.freeSurface[i] = isFluid(p.type[i]) && p.position[i][1] > H - dx;
-    }
     // The wall particles above the water are dry.
     for (std::size_t i = 0; i < p.size(); ++i)
         if (!isFluid(p.type[i]) && p.position[i][1] > H)

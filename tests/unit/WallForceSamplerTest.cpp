@@ -33,6 +33,27 @@ std::vector<std::uint8_t> allSolids(const ParticleSet& p)
     return s;
 }
 
+// Random pressures (5000 +- 3000 Pa) and densities (rho0 +- 2 %) on every
+// particle, the fluid's positions moved by up to 0.2 dx, and with
+// `velocities` its velocities in (-1, 1) m/s.
+void randomise(ParticleSet& p, const SphModel& m, unsigned seed, bool velocities)
+{
+    std::mt19937 random(seed);
+    std::uniform_real_distribution<scalar> unit(-1, 1);
+    for (std::size_t i = 0; i < p.size(); ++i)
+    {
+        p.pressure[i] = 5000 + 3000 * unit(random);
+        p.density[i] = m.rho0 * (1 + 0.02 * unit(random));
+        if (isFluid(p.type[i]))
+            for (int d = 0; d < dim; ++d)
+            {
+                if (velocities)
+                    p.velocity[i][d] = unit(random);
+                p.position[i][d] += 0.2 * m.spacing * unit(random);
+            }
+    }
+}
+
 scalar relativeDifference(const Vector& a, const Vector& b)
 {
     return (a - b).norm() / std::max(b.norm(), 1e-300);
@@ -50,19 +71,7 @@ TEST(WallForceSampler, IsMinusWhatTheSolversOperatorsGiveTheFluid)
     const scalar dx = 0.02;
     const SphModel m = wendlandModel(dx);
     ParticleSet p = tankBlock(dx, {12, 9, 5}, 3, m);
-    std::mt19937 random(7);
-    std::uniform_real_distribution<scalar> unit(-1, 1);
-    for (std::size_t i = 0; i < p.size(); ++i)
-    {
-        p.pressure[i] = 5000 + 3000 * unit(random);
-        p.density[i] = m.rho0 * (1 + 0.02 * unit(random));
-        if (isFluid(p.type[i]))
-            for (int d = 0; d < dim; ++d)
-            {
-                p.velocity[i][d] = unit(random);
-                p.position[i][d] += 0.2 * dx * unit(random);
-            }
-    }
+    randomise(p, m, 7, true);
     const WallForceSampler sampler(p, WallForceSampler::weights(allSolids(p)), m.kernel);
     NeighbourList nl;
     nl.build(p, 1.1 * m.kernel.radius()); // reorders p by cell
@@ -171,16 +180,7 @@ TEST(WallForceSampler, CorrectedPairsUseTheSolversCorrectionMatrix)
                     r[dim - 1] = (k + 0.5) * dx;
                 p.add(r, ParticleType::fluid, id++, Vector::Zero(), 0, m.rho0);
             }
-    std::mt19937 random(11);
-    std::uniform_real_distribution<scalar> unit(-1, 1);
-    for (std::size_t i = 0; i < p.size(); ++i)
-    {
-        p.pressure[i] = 5000 + 3000 * unit(random);
-        p.density[i] = m.rho0 * (1 + 0.02 * unit(random));
-        if (isFluid(p.type[i]))
-            for (int d = 0; d < dim; ++d)
-                p.position[i][d] += 0.2 * dx * unit(random);
-    }
+    randomise(p, m, 11, false);
     const WallForceSampler sampler(p, WallForceSampler::weights(allSolids(p)), m.kernel);
     NeighbourList nl;
     nl.build(p, 1.1 * m.kernel.radius()); // reorders p by cell

@@ -2,7 +2,6 @@
 // own operators (pressure gradient, viscous term, friction law, wall function), in any
 // dimension; the same on one and two threads; a selection's parts add up.
 #include "LatticeTank.hpp"
-#include "TwoDimensionalScene.hpp"
 #include "dynamics/PressureGradient.hpp"
 #include "dynamics/SphModel.hpp"
 #include "dynamics/SurfacePressureGradient.hpp"
@@ -162,8 +161,6 @@ TEST(WallForceSampler, TheSameOnOneAndTwoThreadsAndSplitsBySelection)
 // top).  Exact to round-off.
 TEST(WallForceSampler, CorrectedPairsUseTheSolversCorrectionMatrix)
 {
-    // Written for any dimension, run in 2D: its 3D run is still to be made.
-    ISPH_TWO_DIMENSIONAL_SCENE("a tank with water above its wall");
     const scalar dx = 0.02;
     const SphModel m = wendlandModel(dx);
     const std::array<int, 3> n{12, 9, 5};

@@ -92,13 +92,14 @@ set_tests_properties(study.impactRefinementContactLine PROPERTIES LABELS study T
                      ENVIRONMENT OMP_NUM_THREADS=2)
 
 # How far each impact measure moves between runs that differ by 1e-6 dx in the
-# start positions (docs/impactRealizations.md): 5 runs each of impactPressure
-# and of the contact-line candidate at H/dx = 40 and 80, about 40 minutes on
-# one thread each.
+# start positions (docs/impactRealizations.md): 5 runs each of impactPressure,
+# the contact-line candidate and the 0.95 gap floor at H/dx = 40 and 80, about
+# an hour on one thread.
 add_test(NAME study.impactRealizations
          COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/pressureSchemes"
                  --realizations 5 --at 40,80 --bin "${ISPH_BIN_DIR}"
                  --also "impactPressure, tangential wall velocity at the contact line"
+                        "impactPressure, gap floor 0.95"
                  --work "${CMAKE_CURRENT_BINARY_DIR}/impactRealizations"
                  --out "${CMAKE_CURRENT_BINARY_DIR}/report/impactRealizations.md")
 set_tests_properties(study.impactRealizations PROPERTIES LABELS study TIMEOUT 14400

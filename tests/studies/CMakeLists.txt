@@ -90,6 +90,16 @@ add_test(NAME study.impactRefinementContactLine
                  --out "${CMAKE_CURRENT_BINARY_DIR}/report/impactRefinementContactLine.md")
 set_tests_properties(study.impactRefinementContactLine PROPERTIES LABELS study TIMEOUT 14400
                      ENVIRONMENT OMP_NUM_THREADS=2)
+# And for the 0.95 gap floor, which takes the film's sparse particles onto the
+# free surface (docs/impactRefinementGapFloor.md).
+add_test(NAME study.impactRefinementGapFloor
+         COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/pressureSchemes"
+                 --refine ${refine} ${refineCheck} --bin "${ISPH_BIN_DIR}"
+                 --candidate "impactPressure, gap floor 0.95"
+                 --work "${CMAKE_CURRENT_BINARY_DIR}/impactRefinementGapFloor"
+                 --out "${CMAKE_CURRENT_BINARY_DIR}/report/impactRefinementGapFloor.md")
+set_tests_properties(study.impactRefinementGapFloor PROPERTIES LABELS study TIMEOUT 14400
+                     ENVIRONMENT OMP_NUM_THREADS=2)
 
 # How far each impact measure moves between runs that differ by 1e-6 dx in the
 # start positions (docs/impactRealizations.md): 5 runs each of impactPressure,

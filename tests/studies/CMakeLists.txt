@@ -73,33 +73,29 @@ if(ISPH_STUDY_LARGE)
   set(refine 40,80,160)
   set(refineCheck --check)
 endif()
-add_test(NAME study.impactRefinement
-         COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/pressureSchemes"
-                 --refine ${refine} ${refineCheck} --bin "${ISPH_BIN_DIR}"
-                 --work "${CMAKE_CURRENT_BINARY_DIR}/impactRefinement"
-                 --out "${CMAKE_CURRENT_BINARY_DIR}/report/impactRefinement.md")
-set_tests_properties(study.impactRefinement PROPERTIES LABELS study TIMEOUT 14400
-                     ENVIRONMENT OMP_NUM_THREADS=2)
-# The same for the candidate whose wall particles at the film's edge take the
-# fluid's velocity along the wall (docs/impactRefinementContactLine.md).
-add_test(NAME study.impactRefinementContactLine
-         COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/pressureSchemes"
-                 --refine ${refine} ${refineCheck} --bin "${ISPH_BIN_DIR}"
-                 --candidate "impactPressure, tangential wall velocity at the contact line"
-                 --work "${CMAKE_CURRENT_BINARY_DIR}/impactRefinementContactLine"
-                 --out "${CMAKE_CURRENT_BINARY_DIR}/report/impactRefinementContactLine.md")
-set_tests_properties(study.impactRefinementContactLine PROPERTIES LABELS study TIMEOUT 14400
-                     ENVIRONMENT OMP_NUM_THREADS=2)
-# And for the 0.95 gap floor, which takes the film's sparse particles onto the
-# free surface (docs/impactRefinementGapFloor.md).
-add_test(NAME study.impactRefinementGapFloor
-         COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/pressureSchemes"
-                 --refine ${refine} ${refineCheck} --bin "${ISPH_BIN_DIR}"
-                 --candidate "impactPressure, gap floor 0.95"
-                 --work "${CMAKE_CURRENT_BINARY_DIR}/impactRefinementGapFloor"
-                 --out "${CMAKE_CURRENT_BINARY_DIR}/report/impactRefinementGapFloor.md")
-set_tests_properties(study.impactRefinementGapFloor PROPERTIES LABELS study TIMEOUT 14400
-                     ENVIRONMENT OMP_NUM_THREADS=2)
+# isph_impact_refinement(NAME [CANDIDATE]): study.NAME refines the candidate
+# (the tutorial's own scheme when none), report <build>/tests/studies/report/NAME.md.
+function(isph_impact_refinement name)
+  set(candidate "")
+  if(ARGC GREATER 1)
+    set(candidate --candidate "${ARGV1}")
+  endif()
+  add_test(NAME study.${name}
+           COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/pressureSchemes"
+                   --refine ${refine} ${refineCheck} --bin "${ISPH_BIN_DIR}" ${candidate}
+                   --work "${CMAKE_CURRENT_BINARY_DIR}/${name}"
+                   --out "${CMAKE_CURRENT_BINARY_DIR}/report/${name}.md")
+  set_tests_properties(study.${name} PROPERTIES LABELS study TIMEOUT 14400
+                       ENVIRONMENT OMP_NUM_THREADS=2)
+endfunction()
+isph_impact_refinement(impactRefinement)
+# The candidate whose wall particles at the film's edge take the fluid's
+# velocity along the wall (docs/impactRefinementContactLine.md).
+isph_impact_refinement(impactRefinementContactLine
+                       "impactPressure, tangential wall velocity at the contact line")
+# The 0.95 gap floor, which takes the film's sparse particles onto the free
+# surface (docs/impactRefinementGapFloor.md).
+isph_impact_refinement(impactRefinementGapFloor "impactPressure, gap floor 0.95")
 
 # How far each impact measure moves between runs that differ by 1e-6 dx in the
 # start positions (docs/impactRealizations.md): 5 runs each of impactPressure,
